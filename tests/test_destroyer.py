@@ -200,13 +200,22 @@ def test_report_headlines(report) -> None:  # type: ignore[no-untyped-def]
 
 
 def test_turn_metrics_converge_with_step() -> None:
-    """Halving the default step (bounded by the fastest mode: the shaft's at bollard) changes
-    the destroyer's turning metrics by less than 0.1 %."""
+    """Halving the default step (the hull bound L/U/10: the shaft rate, integrated by an
+    integrating factor, does not bound it) changes the destroyer's turning metrics by less
+    than 0.1 %."""
     man = turning_circle(rudder=math.radians(35))
     a = shipsim.Simulation("destroyer", man).run()
     b = shipsim.simulate("destroyer", man, dt=0.5 * a.attrs["dt_s"])
     for key in ("advance_L", "transfer_L", "tactical_diameter_L", "time_180_s"):
         assert b.metrics()[key] == pytest.approx(a.metrics()[key], rel=1e-3), key
+
+
+def test_default_step_is_the_hull_bound_at_25_kn(model: shipsim.BoundModel) -> None:
+    """The shaft's mode (1.69 1/s at bollard, 0.66 1/s in the turn, issue 14) no longer bounds
+    the default step: at 25 kn it is L_pp / U / 10 = 134.112 / 12.861 / 10 = 1.0428 s; the
+    lag gear (gain 0.5 1/s) would bound it only at 2.0 s."""
+    U = 25.0 * 1852.0 / 3600.0
+    assert model.default_step(U) == pytest.approx(134.112 / U / 10.0, rel=1e-12)
 
 
 # ---- CLI JSON contract ------------------------------------------------------------------------
@@ -257,7 +266,8 @@ def test_every_validation_figure_converged_on_halving_the_step(
         report, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
     """Every figure of ``shipsim validate destroyer`` (zig-zag, turn, spiral, acceleration
     from rest by a fuel ramp) changes by less than 0.1 % when every default step is halved
-    (the default is bounded by the shaft's mode at bollard pull, BoundModel.fastest_mode)."""
+    (the default is the hull bound L/U/10; the shaft rate, integrated by an integrating
+    factor in kernel._rk4_shaft, is left out of BoundModel.fastest_mode)."""
     full = {(r.case, r.quantity): r.shipsim for r in report.rows}
     default = shipsim.BoundModel.default_step
     monkeypatch.setattr(shipsim.BoundModel, "default_step",

@@ -66,6 +66,16 @@ RK4_STABILITY_LIMIT: float = 2.7853
 #: ``shipsim validate destroyer`` (< 0.1 %).
 FAST_MODE_MARGIN: float = 0.36
 
+#: A plant-driven run that starts below this fraction of U_0 [-] (an acceleration from rest)
+#: meets the shaft's bollard transient, which the integrating factor keeps stable but not
+#: accurate at the hull bound: its default step is at most SHAFT_TRANSIENT_TAUS shaft time
+#: constants at bollard pull (shipsim's choice). Measured on the destroyer's acceleration from
+#: rest: at the hull bound (1.74 s) time_to_25kn moved by 1.0e-3 against the 0.59 s step.
+SHAFT_TRANSIENT_SPEED: float = 0.5
+#: Shaft time constants [-] per default step of such a run: 1.5 (issue 14: a step of 1.5 tau
+#: kept every destroyer figure converged with classical RK4), 0.89 s for the destroyer.
+SHAFT_TRANSIENT_TAUS: float = 1.5
+
 #: Relative forward-difference step of the Jacobian in :meth:`BoundModel.fastest_mode` (of
 #: each state's typical magnitude): sqrt(eps_mach) ~ 1.5e-8 is the optimum of a one-sided
 #: difference; 1e-7 keeps the perturbation above round-off in the shaft balance. One-sided,
@@ -235,9 +245,9 @@ class BoundModel:
     def fastest_mode(self, U: float) -> float:
         """Rate [1/s] of the bound model's fastest mode about the operating points a run at
         speed U [m/s] meets: the largest |eigenvalue| of :meth:`jacobian` at steady straight
-        motion at U (where the vessel can hold U) and, for a plant, at bollard pull with full
-        fuel and full engine speed (the shaft's stiffest point, met by an acceleration from
-        rest), and a lag steering gear's gain (the gear follows an order the Jacobian holds
+        motion at U (where the vessel can hold U), without a plant's shaft rate (integrated by
+        an integrating factor, kernel._rk4_shaft, stable at any step), and a lag steering
+        gear's gain (the gear follows an order the Jacobian holds
         fixed). Below U_0/100 the straight point is taken at U_0 (a perturbation hull model
         is singular at rest). Memoised by (parameters, U).
 
@@ -257,11 +267,13 @@ class BoundModel:
                                             self.vessel.U_0))
         except ValueError:  # beyond the propeller's or the plant's reach: no steady point
             pass
-        if self.vessel.machinery is not None:
-            n_full = float(self.P[Lo.P_GT_NN] / self.P[Lo.P_KG])
-            points.append(self.straight_state(0.0, n_full, fuel=float(self.P[Lo.P_WFMAX])))
+        # a plant's shaft rate is integrated by an integrating factor (kernel._rk4_shaft),
+        # stable for any step: its row and column are left out, and with them the bollard
+        # point, which was taken for the shaft's stiffest mode
+        plant = self.vessel.machinery is not None
         rate = 0.0
-        keep = np.array([i for i in range(N_STATE) if i not in (I_AZ1, I_AZ2)])
+        keep = np.array([i for i in range(N_STATE)
+                         if i not in (I_AZ1, I_AZ2) and not (plant and i == I_N)])
         for state in points:  # azimuth steering is ramped exactly (rows of zeros): left out
             ev = np.linalg.eigvals(self.jacobian(state)[np.ix_(keep, keep)])
             ev = ev[np.isfinite(ev)]
@@ -277,7 +289,8 @@ class BoundModel:
     def default_step(self, U: float) -> float:
         """Default RK4 step [s]: (L_pp / U_ref) / STEPS_PER_LU with U_ref = max(U, U_0) at
         speed U [m/s], and at most FAST_MODE_MARGIN of RK4's stability limit against the
-        :meth:`fastest_mode` (h |lambda_max| <= 1.0).
+        :meth:`fastest_mode` (h |lambda_max| <= 1.0), which leaves out a plant's shaft rate
+        (integrated by an integrating factor, stable at any step).
 
         The low-speed form: the hull's rates scale with U / L_pp, so L/U/10 resolves them at
         the speed the run starts with; below the service speed U_0 the bound is taken at U_0,
@@ -285,12 +298,17 @@ class BoundModel:
         an acceleration) may reach U_0 under its own orders, and L/U itself grows without
         bound as U falls to 0. The step is therefore continuous in U and never larger than
         at U_0; at rest it is the step at U_0 (as before). The actuator lags (plant shaft,
-        lag gear, thruster thrust) are bounded separately through :meth:`fastest_mode`."""
+        lag gear, thruster thrust) are bounded separately through :meth:`fastest_mode`; a
+        plant's shaft rate does not bound it (kernel._rk4_shaft)."""
         U_ref = max(U, float(self.vessel.U_0))
         h = self.vessel.L_pp / U_ref / STEPS_PER_LU
         rate = self.fastest_mode(U)
         if rate > 0.0:
             h = min(h, FAST_MODE_MARGIN * RK4_STABILITY_LIMIT / rate)
+        if self.vessel.machinery is not None and U < SHAFT_TRANSIENT_SPEED * self.vessel.U_0:
+            taus = self.time_constants()
+            if taus:  # the shaft's time constant at bollard pull is the last
+                h = min(h, SHAFT_TRANSIENT_TAUS * taus[-1])
         return h
 
 

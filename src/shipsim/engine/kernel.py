@@ -46,10 +46,14 @@ def rk4(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray, out:
     actuator ramp rates are constant within the step (the caller splits steps where a ramp
     ends), so the ramps are integrated exactly and the inputs at the stage times are exact:
     the scheme keeps fourth order. States driven through a lag (lag steering gear, thruster
-    thrust, a plant's shaft) are integrated with the ship. The four stages share one call
-    site of the right-hand side, which is inlined there (one copy of it in the step).
+    thrust) are integrated with the ship; a plant's shaft rate by an integrating factor
+    (:func:`_rk4_shaft`). The four stages share one call site of the right-hand side, which
+    is inlined there (one copy of it in the step).
     """
     tmp = work[4]
+    if P[Lo.P_SHAFT] == MA.PLANT:
+        _rk4_shaft(s, t, h, P, ctrl, out, work, aux)
+        return
     for j in range(4):
         a = _RK4_A[j]
         if j == 0:
@@ -63,6 +67,60 @@ def rk4(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray, out:
     for i in range(N_STATE):
         out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
                                    + work[3, i])
+
+
+#: Relative forward-difference step [-] of the shaft's own slope d(dn/dt)/dn in
+#: :func:`_rk4_shaft` (of max(|n|, SHAFT_DIFF_FLOOR n_full)): sqrt(eps_mach) ~ 1.5e-8 is the
+#: optimum of a one-sided difference; 1e-7 keeps it above round-off (as JACOBIAN_REL_STEP).
+SHAFT_DIFF_STEP: float = 1e-7
+#: Floor [-] of the difference scale as a fraction of the full shaft rate n_full = speed_norm /
+#: gear_ratio, so that a shaft at rest is differenced at a finite step (shipsim's choice).
+SHAFT_DIFF_FLOOR: float = 0.1
+
+
+@jit
+def _rk4_shaft(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
+               out: np.ndarray, work: np.ndarray, aux: np.ndarray) -> None:
+    """The RK4 step of :func:`rk4` for a plant-driven shaft, with the shaft rate n integrated
+    by Lawson's integrating-factor form of RK4 about the step's start (Lawson 1967, SIAM J.
+    Numer. Anal. 4(3) 372-380; Hochbruck & Ostermann 2010, Acta Numerica 19, s.2.5): with
+    lam = d(dn/dt)/dn at the start (one extra right-hand side, n perturbed) and z = n - n_0,
+    z' = lam z + g, g = dn/dt - lam z, the factor exp(lam t) is taken exactly and RK4 applied
+    to g. Every other state is the classical RK4 of :func:`rk4`. The scheme keeps fourth order
+    for any lam, is exact at a steady shaft (g = 0) and is stable for any h lam <= 0, so the
+    shaft's mode does not bound the step (BoundModel.fastest_mode leaves it out). lam > 0 (an
+    unstable shaft balance) is taken as 0: classical RK4."""
+    tmp = work[4]
+    n0 = s[I_N]
+    lam = 0.0
+    e_half = 1.0
+    for j in range(4):
+        a = _RK4_A[j]
+        if j == 0:
+            for i in range(N_STATE):
+                tmp[i] = s[i]
+        else:
+            for i in range(N_STATE):
+                tmp[i] = s[i] + a * h * work[j - 1, i]
+            # stage j's shaft: n_0 + a h exp(lam (a_j - a_{j-1}) h) g_{j-1}
+            tmp[I_N] = n0 + a * h * (1.0 if j == 2 else e_half) * work[j - 1, I_N]
+        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+        derivatives(tmp, P, ctrl, work[j], aux)
+        if j == 0:  # the shaft's own slope, into work[1] (stage 2 overwrites it)
+            e = SHAFT_DIFF_STEP * max(abs(n0), SHAFT_DIFF_FLOOR * P[Lo.P_GT_NN] / P[Lo.P_KG])
+            tmp[I_N] = n0 + e
+            derivatives(tmp, P, ctrl, work[1], aux)
+            lam = (work[1, I_N] - work[0, I_N]) / e
+            if not lam < 0.0:  # also NaN
+                lam = 0.0
+            e_half = math.exp(0.5 * lam * h)
+        else:
+            work[j, I_N] -= lam * (tmp[I_N] - n0)
+    for i in range(N_STATE):
+        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
+                                   + work[3, i])
+    out[I_N] = n0 + h / 6.0 * (e_half * e_half * work[0, I_N]
+                               + 2.0 * e_half * (work[1, I_N] + work[2, I_N]) + work[3, I_N])
 
 
 @jit_inline
