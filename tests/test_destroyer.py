@@ -213,7 +213,7 @@ def test_turn_metrics_converge_with_step() -> None:
 def test_default_step_is_the_hull_bound_at_25_kn(model: shipsim.BoundModel) -> None:
     """The shaft's mode (1.69 1/s at bollard, 0.66 1/s in the turn, issue 14) no longer bounds
     the default step: at 25 kn it is L_pp / U / 10 = 134.112 / 12.861 / 10 = 1.0428 s; the
-    lag gear (gain 0.5 1/s) would bound it only at 2.0 s."""
+    lag gear (gain 0.5 1/s) is solved in closed form (models.actuator) and bounds nothing."""
     U = 25.0 * 1852.0 / 3600.0
     assert model.default_step(U) == pytest.approx(134.112 / U / 10.0, rel=1e-12)
 

@@ -287,11 +287,13 @@ STEP_WARN_FACTOR: float = 2.0
 
 def _fastest_rate(m: BoundModel, U: float) -> float:
     """|lambda_max| [1/s] of the bound model at steady straight motion at U (the hull and
-    every integrated state) and the engine's own fastest-mode estimate; 0 where no steady
-    point exists."""
+    every state RK4 integrates: not the BoundModel.exact_states, stable at any step) and the
+    engine's own fastest-mode estimate; 0 where no steady point exists."""
     rate = m.fastest_mode(U)
     try:
-        ev = np.linalg.eigvals(m.jacobian(m.steady_state(U)))
+        J = m.jacobian(m.steady_state(U))
+        keep = np.array([i for i in range(J.shape[0]) if i not in m.exact_states()])
+        ev = np.linalg.eigvals(J[np.ix_(keep, keep)])
     except (ValueError, ArithmeticError, np.linalg.LinAlgError):
         return rate
     ev = ev[np.isfinite(ev)]

@@ -25,9 +25,11 @@ from shipsim.engine.state import (
     AUX_FIELDS,
     I_AZ1,
     I_AZ2,
+    I_DELTA,
     I_N,
     I_N2,
     I_PSI,
+    I_TS1,
     I_U,
     I_WF,
     N_AUX,
@@ -50,7 +52,7 @@ __all__ = ["BoundModel", "RawRun", "SimulationDiverged", "advance", "bind", "int
 STEPS_PER_LU: float = 10.0
 
 #: RK4's stability limit on the negative real axis: |1 + z + z^2/2 + z^3/6 + z^4/24| <= 1 for
-#: real z = h lambda in [-2.7853, 0] (Hairer & Wanner, Solving ODEs II, s.IV.2). On the
+#: real z = h lambda in [-2.7853, 0] ([HairerWanner1996] s.IV.2). On the
 #: imaginary axis the limit is 2 sqrt(2) = 2.83 and in between the region bulges beyond both,
 #: so |h lambda| <= 2.7853 is stable for every mode in the left half plane.
 RK4_STABILITY_LIMIT: float = 2.7853
@@ -198,22 +200,30 @@ class BoundModel:
         return self.straight_state(U, self.self_propulsion_rate(U), fuel=fuel)
 
     def time_constants(self) -> tuple[float, ...]:
-        """Time constants [s] of the integrated (not exactly ramped) fast dynamics: the lag
-        steering gear's 1/gear_gain, and the plant shaft's 1/|d(dn/dt)/dn| at its stiffest
-        point, bollard pull at full fuel and full engine speed (central difference). Empty
-        for a vessel whose actuators are all ramped."""
+        """Time constants [s] of the fast first-order dynamics: the lag steering gear's
+        1/gear_gain and the plant shaft's :meth:`shaft_time_constant`. Empty for a vessel
+        whose actuators are all ramped. (Neither bounds the default step: the gear is solved
+        in closed form and the shaft by an integrating factor.)"""
         out: list[float] = []
         if self.P[Lo.P_GEAR] == RU.GEAR_LAG:
             out.append(1.0 / float(self.P[Lo.P_GEAR_K]))
-        if self.vessel.machinery is not None:
-            n_full = float(self.P[Lo.P_GT_NN] / self.P[Lo.P_KG])
-            h = 1e-4 * n_full
-            up = self.straight_state(0.0, n_full + h, fuel=float(self.P[Lo.P_WFMAX]))
-            dn = self.straight_state(0.0, n_full - h, fuel=float(self.P[Lo.P_WFMAX]))
-            slope = (self.derivative(up)[I_N] - self.derivative(dn)[I_N]) / (2.0 * h)
-            if slope != 0.0:
-                out.append(1.0 / abs(float(slope)))
+        tau = self.shaft_time_constant()
+        if tau is not None:
+            out.append(tau)
         return tuple(out)
+
+    def shaft_time_constant(self) -> float | None:
+        """A plant shaft's 1/|d(dn/dt)/dn| [s] at its stiffest point, bollard pull at full
+        fuel and full engine speed (central difference); None without a plant (or at a zero
+        slope)."""
+        if self.vessel.machinery is None:
+            return None
+        n_full = float(self.P[Lo.P_GT_NN] / self.P[Lo.P_KG])
+        h = 1e-4 * n_full
+        up = self.straight_state(0.0, n_full + h, fuel=float(self.P[Lo.P_WFMAX]))
+        dn = self.straight_state(0.0, n_full - h, fuel=float(self.P[Lo.P_WFMAX]))
+        slope = (self.derivative(up)[I_N] - self.derivative(dn)[I_N]) / (2.0 * h)
+        return 1.0 / abs(float(slope)) if slope != 0.0 else None
 
     @property
     def has_fast_states(self) -> bool:
@@ -242,45 +252,46 @@ class BoundModel:
             J[:, j] = (self.derivative(p) - f0) / e
         return J
 
-    def fastest_mode(self, U: float) -> float:
-        """Rate [1/s] of the bound model's fastest mode about the operating points a run at
-        speed U [m/s] meets: the largest |eigenvalue| of :meth:`jacobian` at steady straight
-        motion at U (where the vessel can hold U), without a plant's shaft rate (integrated by
-        an integrating factor, kernel._rk4_shaft, stable at any step), and a lag steering
-        gear's gain (the gear follows an order the Jacobian holds
-        fixed). Below U_0/100 the straight point is taken at U_0 (a perturbation hull model
-        is singular at rest). Memoised by (parameters, U).
+    def exact_states(self) -> tuple[int, ...]:
+        """Indices of the states the engine does not integrate by classical RK4, so that
+        they cannot bound the step: a lag steering gear's angle and the thrusters' thrust
+        (closed form at the stage times, models.actuator), a plant's shaft rate (integrating
+        factor, kernel._rk4_shaft) and the azimuth steering angles (ramped exactly)."""
+        out = [I_AZ1, I_AZ2]
+        if self.P[Lo.P_GEAR] == RU.GEAR_LAG:
+            out.append(I_DELTA)
+        if self.P[Lo.P_NTHR] > 0.0:
+            out += [I_TS1, I_TS1 + 1]
+        if self.vessel.machinery is not None:
+            out.append(I_N)
+        return tuple(out)
 
-        0 for a vessel without integrated fast states (no plant, lag gear or side thruster):
+    def fastest_mode(self, U: float) -> float:
+        """Rate [1/s] of the bound model's fastest mode at steady straight motion at U [m/s]
+        (where the vessel can hold U): the largest |eigenvalue| of :meth:`jacobian` without
+        the :meth:`exact_states` (the actuators solved in closed form and a plant's shaft
+        rate, integrated by an integrating factor: each stable at any step). Below U_0/100
+        the straight point is taken at U_0 (a perturbation hull model is singular at rest).
+        Memoised by (parameters, U).
+
+        0 for a vessel without fast actuator states (no plant, lag gear or side thruster):
         its modes are the hull's, which scale with U/L_pp and which the L/U bound of
         :meth:`default_step` resolves (h |lambda_max| = 0.27 to 0.34 for the built-in vessels
-        at their design speed)."""
+        at their design speed). For the others it checks that what remains coupled to the
+        actuators is not faster than that."""
         if not self.has_fast_states:
             return 0.0
         key = (self.P.tobytes(), float(U))
         hit = _FASTEST.get(key)
         if hit is not None:
             return hit
-        points = []
-        try:
-            points.append(self.steady_state(U if U > 0.01 * self.vessel.U_0 else
-                                            self.vessel.U_0))
-        except ValueError:  # beyond the propeller's or the plant's reach: no steady point
-            pass
-        # a plant's shaft rate is integrated by an integrating factor (kernel._rk4_shaft),
-        # stable for any step: its row and column are left out, and with them the bollard
-        # point, which was taken for the shaft's stiffest mode
-        plant = self.vessel.machinery is not None
         rate = 0.0
-        keep = np.array([i for i in range(N_STATE)
-                         if i not in (I_AZ1, I_AZ2) and not (plant and i == I_N)])
-        for state in points:  # azimuth steering is ramped exactly (rows of zeros): left out
-            ev = np.linalg.eigvals(self.jacobian(state)[np.ix_(keep, keep)])
-            ev = ev[np.isfinite(ev)]
-            if ev.size:
-                rate = max(rate, float(np.max(np.abs(ev))))
-        if self.P[Lo.P_GEAR] == RU.GEAR_LAG:
-            rate = max(rate, float(self.P[Lo.P_GEAR_K]))
+        try:
+            state = self.steady_state(U if U > 0.01 * self.vessel.U_0 else self.vessel.U_0)
+        except ValueError:  # beyond the propeller's or the plant's reach: no steady point
+            state = None
+        if state is not None:
+            rate = _spectral_radius(self.jacobian(state), self.exact_states())
         if len(_FASTEST) >= FASTEST_CACHE_SIZE:  # bounded: a study binds many variants
             _FASTEST.pop(next(iter(_FASTEST)))
         _FASTEST[key] = rate
@@ -289,27 +300,37 @@ class BoundModel:
     def default_step(self, U: float) -> float:
         """Default RK4 step [s]: (L_pp / U_ref) / STEPS_PER_LU with U_ref = max(U, U_0) at
         speed U [m/s], and at most FAST_MODE_MARGIN of RK4's stability limit against the
-        :meth:`fastest_mode` (h |lambda_max| <= 1.0), which leaves out a plant's shaft rate
-        (integrated by an integrating factor, stable at any step).
+        :meth:`fastest_mode` (h |lambda_max| <= 1.0), which leaves out the actuators solved
+        in closed form and a plant's shaft rate (:meth:`exact_states`).
 
         The low-speed form: the hull's rates scale with U / L_pp, so L/U/10 resolves them at
         the speed the run starts with; below the service speed U_0 the bound is taken at U_0,
         because a run that starts slowly (berthing, a lateral shift or a crash stop from rest,
         an acceleration) may reach U_0 under its own orders, and L/U itself grows without
         bound as U falls to 0. The step is therefore continuous in U and never larger than
-        at U_0; at rest it is the step at U_0 (as before). The actuator lags (plant shaft,
-        lag gear, thruster thrust) are bounded separately through :meth:`fastest_mode`; a
-        plant's shaft rate does not bound it (kernel._rk4_shaft)."""
+        at U_0; at rest it is the step at U_0 (as before). The actuator lags (lag gear,
+        thruster thrust) are solved in closed form and a plant's shaft rate by an integrating
+        factor, so none bounds it; a plant-driven run from below SHAFT_TRANSIENT_SPEED U_0
+        is capped at SHAFT_TRANSIENT_TAUS shaft time constants (accuracy, not stability)."""
         U_ref = max(U, float(self.vessel.U_0))
         h = self.vessel.L_pp / U_ref / STEPS_PER_LU
         rate = self.fastest_mode(U)
         if rate > 0.0:
             h = min(h, FAST_MODE_MARGIN * RK4_STABILITY_LIMIT / rate)
         if self.vessel.machinery is not None and U < SHAFT_TRANSIENT_SPEED * self.vessel.U_0:
-            taus = self.time_constants()
-            if taus:  # the shaft's time constant at bollard pull is the last
-                h = min(h, SHAFT_TRANSIENT_TAUS * taus[-1])
+            tau = self.shaft_time_constant()
+            if tau is not None:
+                h = min(h, SHAFT_TRANSIENT_TAUS * tau)
         return h
+
+
+def _spectral_radius(J: np.ndarray, leave_out: tuple[int, ...]) -> float:
+    """Largest |eigenvalue| [1/s] of the Jacobian J without the rows and columns leave_out
+    (0 if none is finite)."""
+    keep = np.array([i for i in range(J.shape[0]) if i not in leave_out])
+    ev = np.linalg.eigvals(J[np.ix_(keep, keep)])
+    ev = ev[np.isfinite(ev)]
+    return float(np.max(np.abs(ev))) if ev.size else 0.0
 
 
 def _cannot_hold(name: str, U: float, n_max: float) -> str:
