@@ -49,17 +49,25 @@ _SLACK = 1e-5
 @dataclass(frozen=True, kw_only=True)
 class SolverOptions:
     """Integrator settings. ``dt`` [s]: RK4 step; None = the vessel's default step
-    (L_pp / U_0 / engine.STEPS_PER_LU), which is reported in the result."""
+    (BoundModel.default_step at the approach speed), which is reported in the result.
+    ``control_period`` [s]: how often the manoeuvre's feedback laws (autopilots, the yaw-rate
+    law, yaw keeping by thrusters, speed control) read the state, holding their orders in
+    between as a digital controller does; None = the vessel's default step, also when a
+    smaller ``dt`` is given (a finer step then refines the integration, not the controller).
+    Both are reported in the result's attributes."""
 
     dt: float | None = None
     method: str = "rk4"
+    control_period: float | None = None
 
     def __post_init__(self) -> None:
         if self.method != "rk4":
             raise ValueError(f"method = {self.method!r}: only 'rk4' (fixed-step, compiled) is "
                              "available in the engine; scipy solvers serve as test references")
-        if self.dt is not None and not (self.dt > 0.0 and math.isfinite(self.dt)):
-            raise ValueError(f"dt = {self.dt!r}: expected a positive step in seconds")
+        for name in ("dt", "control_period"):
+            v = getattr(self, name)
+            if v is not None and not (v > 0.0 and math.isfinite(v)):
+                raise ValueError(f"{name} = {v!r}: expected a positive time in seconds")
 
 
 @dataclass(frozen=True)
@@ -201,9 +209,18 @@ class Simulation:
         m = self.model
         U_ref = self.approach_speed if self.approach_speed > 0.0 else m.vessel.U_0
         check_orders(m, self.manoeuvre)
-        return self.manoeuvre.pack(L=m.vessel.L_pp, U0=U_ref, n0=self.approach_rate,
-                                   fuel0=self.approach_fuel,
-                                   thrusters=tuple(name for name, _ in m.vessel.thrusters))
+        si, sf = self.manoeuvre.pack(L=m.vessel.L_pp, U0=U_ref, n0=self.approach_rate,
+                                     fuel0=self.approach_fuel,
+                                     thrusters=tuple(name for name, _ in m.vessel.thrusters))
+        sf[:, Lo.S_CTRL_PERIOD] = self.control_period
+        return si, sf
+
+    @cached_property
+    def control_period(self) -> float:
+        """Sampling period [s] of the manoeuvre's feedback laws (SolverOptions)."""
+        if self.options.control_period is not None:
+            return float(self.options.control_period)
+        return float(self.model.default_step(self.approach_speed))
 
     def run_raw(self) -> RawRun:
         """Run the compiled engine only; plain arrays, no labels (for speed-critical loops)."""
@@ -235,6 +252,7 @@ class Simulation:
             "references": ", ".join(v.references),
             "integrator": "rk4 fixed step, actuator ramps exact, events located in-step",
             "dt_s": self.dt,
+            "control_period_s": self.control_period,
             "manoeuvre": self.manoeuvre.name, "manoeuvre_kind": self.manoeuvre.kind,
             "U_0": self.approach_speed, "n_0": self.approach_rate,
             "n_0_source": "given" if given else (

@@ -283,6 +283,17 @@ def _thruster_orders(code: int, fpar: np.ndarray, s: np.ndarray, psi0: float,
 
 
 @jit_inline
+def _is_feedback(rlaw: int, elaw: int, tlaw: int, plant: bool) -> bool:
+    """Whether a protocol step has a law that reads the state (sampled every control
+    period, layout.S_CTRL_PERIOD): a rudder autopilot or the yaw-rate law, speed control,
+    yaw or heading keeping by thrusters."""
+    return (rlaw == Lo.LAW_YAW_RATE or rlaw >= Lo.LAW_HEADING_PID
+            or (elaw == Lo.LAW_SPEED_PI and not plant)
+            or tlaw == Lo.THR_YAW_KEEP or tlaw == Lo.THR_HEADING_KEEP
+            or tlaw == Lo.THR_HEADING_ASSIST)
+
+
+@jit_inline
 def _r_prime_error(fpar: np.ndarray, s: np.ndarray, L: float) -> float:
     """Yaw-rate error r'_c - r L/U with the instantaneous speed U (reverse-spiral law)."""
     U = math.sqrt(s[I_U] * s[I_U] + s[I_V] * s[I_V])
@@ -365,6 +376,9 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
         if elaw == Lo.LAW_SPEED_PI:
             e_rate = P[Lo.P_NRATE]
         t_stop = t + fpar[Lo.S_MAX_DURATION]
+        feedback = _is_feedback(rlaw, elaw, tlaw, plant)
+        period = fpar[Lo.S_CTRL_PERIOD] if fpar[Lo.S_CTRL_PERIOD] > 0.0 else h0
+        t_sample = t  # the next instant a feedback law reads the state
         integ = 0.0
         for j in range(Lo.N_CMEM):
             mem[j] = 0.0
@@ -372,21 +386,26 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
         hold_e = False
         flag = 2
         while t_stop - t > 1e-9 * h0:
-            if rlaw >= Lo.LAW_HEADING_PID:
-                orders[0], hold_r = rudder_feedback(rlaw, fpar, s, mem, dmax)
-            else:
-                orders[0] = _rudder_order(rlaw, fpar, s, orders[0], integ, dmax, P[Lo.P_L])
-            if tlaw == Lo.THR_HEADING_ASSIST and P[Lo.P_NTHR] > 0.0:
-                orders[3] = heading_assist(rlaw, fpar, s, mem) * P[Lo.P_THR + Lo.TH_TMAX]
-            if elaw == Lo.LAW_SPEED_PI and not plant:
-                orders[1], hold_e = speed_order(fpar, s, mem, e_min, e_max)
-                if P[Lo.P_NSHAFT] == 2.0 and law2 == Lo.ENG2_SAME:
-                    orders[2] = orders[1]
-            _thruster_orders(tlaw, fpar, s, psi0, P, orders)
+            if not feedback or t_sample - t <= 1e-9 * h0:  # the laws read the state
+                if rlaw >= Lo.LAW_HEADING_PID:
+                    orders[0], hold_r = rudder_feedback(rlaw, fpar, s, mem, dmax)
+                else:
+                    orders[0] = _rudder_order(rlaw, fpar, s, orders[0], integ, dmax,
+                                              P[Lo.P_L])
+                if tlaw == Lo.THR_HEADING_ASSIST and P[Lo.P_NTHR] > 0.0:
+                    orders[3] = heading_assist(rlaw, fpar, s, mem) * P[Lo.P_THR + Lo.TH_TMAX]
+                if elaw == Lo.LAW_SPEED_PI and not plant:
+                    orders[1], hold_e = speed_order(fpar, s, mem, e_min, e_max)
+                    if P[Lo.P_NSHAFT] == 2.0 and law2 == Lo.ENG2_SAME:
+                        orders[2] = orders[1]
+                _thruster_orders(tlaw, fpar, s, psi0, P, orders)
+                t_sample = t + period
             if k == 1:  # the first orders apply from the start: record them there
                 for j in range(Lo.N_ORD):
                     ord_out[0, j] = orders[j]
             h = min(h0, t_stop - t)
+            if feedback:  # a step ends where the laws next read the state
+                h = min(h, t_sample - t)
             if lag:
                 dd, h_d = 0.0, math.inf
                 g, R = _actuator_gain(P, -1)  # split where the gear leaves its rate limit

@@ -271,7 +271,13 @@ N_WP = 8
 S_WP = 22  # waypoints x_0, y_0, x_1, y_1, ... [m] (earth frame)
 S_THR_AZ1 = S_WP + 2 * N_WP  # azimuth order of thruster 1: thrust direction from the bow [rad]
 S_THR_AZ2 = S_THR_AZ1 + 1  # of thruster 2 (steerable azimuth thrusters only)
-N_SF = S_THR_AZ2 + 1
+#: Sampling period [s] of the step's feedback laws (rudder autopilots, the yaw-rate law, yaw
+#: keeping by thrusters, speed control): they read the state at t_0, t_0 + T_c, ... and hold
+#: their orders in between, as a digital controller does; 0 = the run's step h0. The default
+#: (Simulation) is the vessel's default step at the approach speed also when a smaller dt is
+#: given, so that a step refinement refines the integration, not the controller.
+S_CTRL_PERIOD = S_THR_AZ2 + 1
+N_SF = S_CTRL_PERIOD + 1
 
 LAW_HOLD = 0  # keep the order of the previous step
 LAW_FIXED = 1  # a fixed order
