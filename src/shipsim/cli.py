@@ -8,243 +8,44 @@ import json
 import math
 import sys
 import warnings
-from collections.abc import Sequence
-from pathlib import Path
+from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any
 
 # Parsing the arguments imports nothing heavy (no numpy, numba, xarray): the modules below are
 # pure Python; the engine, the vessels and the results are imported where a command needs them.
 from shipsim import units
-from shipsim._io import check_output_path
-from shipsim.booklet.cli import add_booklet_command
-from shipsim.console.cli import add_console_command
-from shipsim.control.berthing_cli import add_berth_command
+from shipsim.cli_commands import (
+    check_fuel,
+    check_outputs,
+    demo_command,
+    report_grounding,
+    run_scenario_command,
+    squat_command,
+    steady_command,
+    validate_command,
+    vessel_command,
+    vessels_command,
+    write_outputs,
+)
+from shipsim.cli_commands import vessel_of as _vessel
+from shipsim.cli_parser import TURNING_RUDDER_DEG, ZIGZAG_RUDDER_DEG
+from shipsim.cli_parser import build_parser as _parser
 from shipsim.engine import layout as Lo
 from shipsim.errors import (
     CapabilityError,
     InputError,
-    OutputPathError,
     ShipsimError,
     StepWarning,
     one_line,
 )
-from shipsim.identify.cli import add_identify_command
-from shipsim.manoeuvres.cli import HARBOUR_COMMANDS, add_harbour_commands, harbour_manoeuvre
-from shipsim.study.cli import add_study_command, study_command
+from shipsim.manoeuvres.cli import HARBOUR_COMMANDS, harbour_manoeuvre
+from shipsim.study.cli import study_command
 
 if TYPE_CHECKING:
     from shipsim.manoeuvres.standard import Manoeuvre
-    from shipsim.result import Result
     from shipsim.simulation import Simulation
-    from shipsim.vessel.loader import Vessel
 
-
-def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--vessel", default="kvlcc2",
-                   help="built-in vessel name or path to a .toml vessel file (default kvlcc2)")
-    _formulation(p)
-    p.add_argument("--speed", type=float, default=None,
-                   help="approach speed [kn] (default: the vessel's design approach speed)")
-    p.add_argument("--rpm", type=float, default=None,
-                   help="propeller rate [rpm] held from the approach (default: the "
-                        "self-propulsion rate at the approach speed)")
-    p.add_argument("--fuel", type=float, default=None,
-                   help="fuel flow [lb/h] held from the approach, for vessels with a "
-                        "propulsion plant (default: the flow that holds the approach speed)")
-    p.add_argument("--current", default=None, metavar="KN:DEG",
-                   help="uniform current: speed [kn] and the direction it flows towards [deg]")
-    p.add_argument("--wind", default=None, metavar="KN:DEG",
-                   help="steady wind: speed [kn] and the direction it comes from [deg] "
-                        "(vessels with a [windage] section)")
-    p.add_argument("--gusts", default=None, metavar="SPECTRUM:SEED",
-                   help="gusty wind about --wind: davenport, harris or api, and a seed (int)")
-    p.add_argument("--depth", type=float, default=None, metavar="METRES",
-                   help="water depth [m] (default: deep water); applies the shallow-water "
-                        "corrections (shipsim.components.depth); below the draught plus the "
-                        "squat is an error")
-    _squat_method(p)
-    p.add_argument("--dt", type=float, default=None,
-                   help="RK4 step [s] (default: L_pp/U_0/10, printed)")
-    p.add_argument("--plot", type=Path, default=None, help="write the figure (PNG or PDF)")
-    p.add_argument("--save", type=Path, default=None, help="write the time series (NetCDF)")
-    p.add_argument("--overwrite", action="store_true",
-                   help="let --save and --plot replace existing files (default: refused)")
-    p.add_argument("--json", action="store_true", help="print the metrics as one JSON object")
-
-
-def _squat_method(p: argparse.ArgumentParser, *, scenario: bool = False) -> None:
-    from shipsim.squat import DEFAULT_METHOD, METHODS
-
-    default = "the file's [environment].squat_method, else " if scenario else ""
-    p.add_argument("--squat-method", choices=tuple(METHODS),
-                   default=None,  # None: the default below (checked: only with a depth)
-                   help="with --depth: the squat method of the squat, trim and under-keel "
-                        f"clearance along the run (default {default}{DEFAULT_METHOD}; "
-                        "shipsim.squat)")
-
-
-def _grounded(res: Result) -> None:
-    """A grounded run's one line on stderr (its metrics carry ``grounded``, no verdict)."""
-    if res.grounding is not None:
-        print(f"shipsim: {res.grounding.one_line()}", file=sys.stderr)
-
-
-def _formulation(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--formulation", default=None,
-                   help="hull/rudder formulation of the vessel (default: the vessel's own "
-                        "default; `shipsim vessels` lists them)")
-
-
-def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="shipsim", description="Ship manoeuvring simulation "
-                                 "(MMG 3-DOF, IMO standard manoeuvres).")
-    sub = ap.add_subparsers(dest="command", required=True)
-    sub.add_parser("vessels", help="list the built-in vessels with their formulations, "
-                   "data variants and capabilities").add_argument(
-        "--json", action="store_true", help="print a JSON list of objects")
-    vp = sub.add_parser("vessel", help="show or check a vessel")
-    vsub = vp.add_subparsers(dest="vessel_command", required=True)
-    vshow = vsub.add_parser("show", help="print a vessel's data")
-    vshow.add_argument("name")
-    _formulation(vshow)
-    vsub.add_parser("check", help="validate a vessel file").add_argument("file")
-    from shipsim.estimate.cli import add_estimate_command
-
-    add_estimate_command(vsub)
-
-    sq = sub.add_parser("squat", help="squat and under-keel clearance over speed by every "
-                        "method of shipsim.squat")
-    sq.add_argument("--vessel", default="kvlcc2",
-                    help="built-in vessel name or path to a .toml vessel file (default kvlcc2)")
-    sq.add_argument("--depth", type=float, required=True, metavar="METRES",
-                    help="water depth [m]")
-    sq.add_argument("--width", type=float, default=None, metavar="METRES",
-                    help="width of a rectangular channel [m] (default: open water)")
-    sq.add_argument("--max-speed", type=float, default=None, metavar="KN",
-                    help="highest speed [kn] (default: the vessel's U_0 rounded up)")
-    sq.add_argument("--step", type=float, default=1.0, metavar="KN",
-                    help="speed step [kn] (default 1)")
-    sq.add_argument("--json", action="store_true", help="print a JSON list of rows")
-
-    tc = sub.add_parser("turning-circle", help="turning circle")
-    _common(tc)
-    tc.add_argument("--rudder", type=float, default=None,
-                    help=f"rudder angle [deg], magnitude (default {TURNING_RUDDER_DEG:g}, or the "
-                         "vessel's maximum angle if smaller)")
-    tc.add_argument("--side", choices=("starboard", "port"), default="starboard")
-    zz = sub.add_parser("zigzag", help="zig-zag test")
-    _common(zz)
-    zz.add_argument("--rudder", type=float, default=None,
-                    help=f"rudder angle [deg] (default {ZIGZAG_RUDDER_DEG:g}, or the vessel's "
-                         "maximum angle if smaller)")
-    zz.add_argument("--heading", type=float, default=None,
-                    help="check heading [deg] (default: equal to --rudder)")
-    zz.add_argument("--side", choices=("starboard", "port"), default="starboard",
-                    help="direction of the first execute")
-    sp = sub.add_parser("spiral", help="direct (Dieudonne) or reverse (Bech) spiral")
-    _common(sp)
-    sp.add_argument("--reverse", action="store_true", help="reverse (Bech) spiral")
-    ac = sub.add_parser("acceleration", help="acceleration or deceleration run")
-    _common(ac)
-    ac.add_argument("--to-rpm", type=float, default=None, help="final propeller rate [rpm]")
-    ac.add_argument("--to-fraction", type=float, default=None,
-                    help="final propeller rate as a fraction of the approach rate")
-    ac.add_argument("--fuel-ramp", default=None, metavar="START:END:SECONDS",
-                    help="plant vessels: fuel flow ramped from START to END lb/h in SECONDS; "
-                         "the run starts from the steady state at START (rest for 0) unless "
-                         "--speed is given")
-    ac.add_argument("--duration", type=float, default=None,
-                    help="length of the run [s] (default 60 ship lengths at the approach "
-                         "speed; 600 s with --fuel-ramp)")
-    cs = sub.add_parser("crash-stop", help="stopping manoeuvre: crash stop (full astern), "
-                        "astern at a given rate, or engine stopped; IMO track-reach verdict")
-    _common(cs)
-    cs.add_argument("--astern-rpm", type=float, default=None,
-                    help="astern rate [rpm, magnitude] (default: the vessel's full astern)")
-    cs.add_argument("--kind", choices=("crash-stop", "astern", "stop-engine"),
-                    default="crash-stop")
-    cs.add_argument("--astern-fraction", type=float, default=None,
-                    help="--kind astern: astern rate as a fraction of the approach rate")
-    cs.add_argument("--stop-speed", type=float, default=None,
-                    help="--kind stop-engine: the run ends at this speed [kn] (default 1 kn)")
-    bk = sub.add_parser("backing", help="backing from rest: full astern, heading deviation "
-                        "after 1, 2, 3 ship lengths")
-    _common(bk)
-    bk.add_argument("--astern-rpm", type=float, default=None,
-                    help="astern rate [rpm, magnitude] (default: full astern)")
-    bk.add_argument("--duration", type=float, default=None,
-                    help="run length [s] (default: the factory's, 1200 s)")
-    ls = sub.add_parser("lateral-shift", help="lateral shift by the side thrusters with yaw "
-                        "keeping, from rest")
-    _common(ls)
-    ls.add_argument("--side", choices=("starboard", "port"), default="starboard")
-    ls.add_argument("--fraction", type=float, default=None,
-                    help="common thruster order, fraction of T_max (default 0.8)")
-    ls.add_argument("--duration", type=float, default=None,
-                    help="run length [s] (default 600 s)")
-    sh = sub.add_parser("short-turn", help="short turning (180 deg) with the bow thruster, "
-                        "or with twin screws one ahead and one astern")
-    _common(sh)
-    sh.add_argument("--mode", choices=("bow-thruster", "twin"), default="bow-thruster")
-    sh.add_argument("--side", choices=("starboard", "port"), default="starboard")
-    sh.add_argument("--shaft-rpm", type=float, default=None,
-                    help="twin: rate of each shaft [rpm] (outer ahead, inner astern)")
-    sh.add_argument("--rudder", type=float, default=None, metavar="DEG",
-                    help="rudder angle towards --side [deg] (default: 35 with the bow "
-                         "thruster; twin: 0, zero helm as seed 001 Fig. 10)")
-    rn = sub.add_parser("run", help="run a scenario file (vessel, environment, steps with "
-                        "control laws; docs/scenarios.md)")
-    rn.add_argument("scenario", type=Path)
-    rn.add_argument("--depth", type=float, default=None, metavar="METRES",
-                    help="water depth [m], replacing the file's [environment].depth_m")
-    _squat_method(rn, scenario=True)
-    rn.add_argument("--plot", type=Path, default=None, help="write the figure (PNG or PDF)")
-    rn.add_argument("--save", type=Path, default=None, help="write the time series (NetCDF)")
-    rn.add_argument("--overwrite", action="store_true",
-                    help="let --save and --plot replace existing files (default: refused)")
-    rn.add_argument("--json", action="store_true", help="print the metrics as JSON")
-    st = sub.add_parser("steady", help="steady straight run: the fuel flow (or propeller "
-                        "rate) that holds a speed, and the plant variables")
-    st.add_argument("--vessel", default="kvlcc2")
-    _formulation(st)
-    st.add_argument("--speed", type=float, default=None, help="speed [kn] (default U_0)")
-    st.add_argument("--fuel", type=float, default=None,
-                    help="instead of --speed: the fuel flow [lb/h] (plant vessels)")
-    st.add_argument("--json", action="store_true")
-    dm = sub.add_parser("demo", help="run the standard manoeuvres and write a report folder")
-    dm.add_argument("--vessel", default="kvlcc2")
-    dm.add_argument("--out", type=Path, default=Path("shipsim-demo"), help="report folder")
-    dm.add_argument("--depth", type=float, default=None, metavar="METRES",
-                    help="water depth [m] of every run (default: deep water)")
-    va = sub.add_parser("validate", help="validation against model tests")
-    va.add_argument("case", choices=("kcs-turning", "destroyer"))
-    va.add_argument("--out", type=Path, default=None,
-                    help="destroyer: folder for the figures (Figures 4-8 equivalents)")
-    va.add_argument("--propeller", choices=("self-propulsion", "experiment"),
-                    default="self-propulsion")
-    va.add_argument("--json", action="store_true")
-    _formulation(va)
-    add_console_command(sub)
-    add_booklet_command(sub)
-    add_study_command(sub)
-    add_berth_command(sub)
-    add_identify_command(sub)
-    add_harbour_commands(sub, _common)
-    return ap
-
-
-#: Default rudder angles [deg] of the turning circle and the zig-zag (IMO MSC.137(76)); on a
-#: vessel whose rudder stops short of them the default is its maximum angle, and the output
-#: says so.
-TURNING_RUDDER_DEG = 35.0
-ZIGZAG_RUDDER_DEG = 10.0
-
-
-def _vessel(args: argparse.Namespace) -> Vessel:
-    """The vessel of ``--vessel`` in the ``--formulation`` (memoised loading)."""
-    from shipsim.vessel.loader import load_vessel
-
-    return load_vessel(args.vessel).with_formulation(args.formulation)
+__all__ = ["MIN_RATE_RPM", "PLOT_SUFFIXES", "TURNING_RUDDER_DEG", "ZIGZAG_RUDDER_DEG", "main"]
 
 
 def _rudder(args: argparse.Namespace, default_deg: float) -> float:
@@ -283,17 +84,7 @@ def _check_engine_options(args: argparse.Namespace, sim: Simulation) -> None:
             raise InputError(f"--rpm {args.rpm:g}: beyond {v.name}'s propeller limit n_max = "
                              f"{n_max:.6g} rpm ([propeller].n_max)")
     if args.fuel is not None and v.machinery is not None:
-        _check_fuel(args.fuel, v.name, float(sim.model.P[Lo.P_WFMAX]))
-
-
-def _check_fuel(fuel_lbh: float, name: str, w_max: float) -> None:
-    top = units.kgs_to_lbh(w_max)
-    if not (math.isfinite(fuel_lbh) and fuel_lbh >= 0.0):
-        raise InputError(f"--fuel {fuel_lbh:g}: expected a flow >= 0 lb/h, at most "
-                         f"{name}'s fuel_max {top:.6g} lb/h")
-    if fuel_lbh > top * (1.0 + 1e-9):
-        raise InputError(f"--fuel {fuel_lbh:g}: beyond {name}'s plant limit fuel_max = "
-                         f"{top:.6g} lb/h ([machinery].fuel_max)")
+        check_fuel(args.fuel, v.name, float(sim.model.P[Lo.P_WFMAX]))
 
 
 def _simulation(args: argparse.Namespace, man: Manoeuvre) -> Simulation:
@@ -359,12 +150,12 @@ def _run(args: argparse.Namespace, man: Manoeuvre) -> int:
                          f"{', '.join(PLOT_SUFFIXES)}")
     if args.save is not None and args.save.suffix.lower() != ".nc":
         raise ValueError(f"--save {args.save}: expected a NetCDF file ending in .nc")
-    _check_outputs(args)
+    check_outputs(args)
     sim = _simulation(args, man)
     res = sim.run()
     metrics = res.metrics()
-    _outputs(args, res)
-    _grounded(res)
+    write_outputs(args, res)
+    report_grounding(res)
     if args.json:
         print(json.dumps(metrics))
         return 0
@@ -388,23 +179,6 @@ def _speed_source(args: argparse.Namespace) -> str:
     return "vessel design speed"
 
 
-def _check_outputs(args: argparse.Namespace) -> None:
-    """--save and --plot paths checked before the run (a run is never lost to its output)."""
-    for flag in ("save", "plot"):
-        path = getattr(args, flag, None)
-        if path is not None:
-            check_output_path(path, f"--{flag}", overwrite=bool(getattr(args, "overwrite",
-                                                                        False)))
-
-
-def _check_out_folder(out: Path, option: str) -> None:
-    """A report folder: not an existing file; it, or the folder it will be made in, writable."""
-    if out.exists() and not out.is_dir():
-        raise OutputPathError(f"{option} {out}: is an existing file, not a folder; choose "
-                              "another path")
-    check_output_path(out / "report.probe" if out.is_dir() else out, option)
-
-
 def _print_metrics(metrics: dict[str, Any]) -> None:
     for key, value in metrics.items():
         if key == "imo":
@@ -424,40 +198,6 @@ def _print_metrics(metrics: dict[str, Any]) -> None:
             verdict = "n/a" if e["pass"] is None else ("pass" if e["pass"] else "FAIL")
             val = "-" if e["value"] is None else f"{e['value']:.3f}"
             print(f"    {name:<30} {val:>8} {e['unit']:<3} limit {e['limit']:.3f}  {verdict}")
-
-
-def _outputs(args: argparse.Namespace, res: Result) -> None:
-    if args.save is not None:
-        res.to_netcdf(args.save)
-        print(f"saved {args.save}", file=sys.stderr)
-    if args.plot is not None:
-        res.plot(save=args.plot)
-        print(f"plotted {args.plot}", file=sys.stderr)
-
-
-def _vessel_cmd(args: argparse.Namespace) -> int:
-    if args.vessel_command == "estimate":
-        return int(args.handler(args))
-    from shipsim.vessel.loader import load_vessel
-
-    if args.vessel_command == "show":
-        v = load_vessel(args.name, formulation=args.formulation)
-        print(json.dumps(v.summary(), indent=2))
-        return 0
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        v = load_vessel(args.file)
-        checked = [f"formulation {f}" for f in v.formulations]
-        for f in v.formulations:  # every formulation, and every data variant of each
-            load_vessel(args.file, formulation=f)
-            for var in v.variants:
-                load_vessel(args.file, variant=var, formulation=f)
-        checked += [f"variant {var}" for var in v.variants]
-    for msg in dict.fromkeys(str(w.message) for w in caught):
-        print(f"warning: {msg}")
-    print(f"{args.file}: valid vessel file ({v.name}: {v.title}; checked "
-          f"{', '.join(checked)})")
-    return 0
 
 
 def _acceleration(args: argparse.Namespace) -> Manoeuvre:
@@ -505,189 +245,80 @@ def _steady_speed_for_fuel(vessel: str, fuel_lb_h: float) -> float:
     return operating_point(vessel, fuel=units.lbh_to_kgs(fuel_lb_h)).speed_mps
 
 
-def _steady(args: argparse.Namespace) -> int:
-    from shipsim.simulation import operating_point
-
-    if args.fuel is not None and args.speed is not None:
-        raise ValueError("shipsim steady: give --speed or --fuel, not both")
-    if args.fuel is not None:
-        v = _vessel(args)
-        if v.machinery is None:
-            raise CapabilityError(f"--fuel {args.fuel:g}: {v.name} has no propulsion plant "
-                                  "([machinery]); give --speed")
-        _check_fuel(args.fuel, v.name, float(v.machinery["fuel_max"]))
-    op = operating_point(args.vessel,
-                         speed=None if args.speed is None else units.knots_to_ms(args.speed),
-                         fuel=None if args.fuel is None else units.lbh_to_kgs(args.fuel),
-                         formulation=args.formulation)
-    d = op.as_dict()
-    if args.json:
-        print(json.dumps(d))
-        return 0
-    print(f"{op.vessel}: steady straight run at {units.ms_to_knots(op.speed_mps):.3f} kn")
-    for key, value in d.items():
-        if key != "vessel":
-            print(f"  {key:<22} {'-' if value is None else f'{value:.6g}'}")
-    if op.fuel_flow_kg_s is not None:
-        print(f"  (fuel {units.kgs_to_lbh(op.fuel_flow_kg_s):.1f} lb/h, engine torque "
-              f"{units.nm_to_lbft(op.engine_torque_Nm or 0.0):.0f} lbf ft, thrust "
-              f"{units.newton_to_lbf(op.thrust_N):.0f} lbf)")
-    return 0
-
-
-def _vessels(args: argparse.Namespace) -> int:
-    """`shipsim vessels`: each built-in vessel, its formulations (default marked), data
-    variants and capabilities."""
-    from shipsim.vessel.loader import builtin_vessels, load_vessel
-
-    rows = []
-    for name in builtin_vessels():
-        v = load_vessel(name)
-        rows.append({"name": name, "title": v.title, "formulations": list(v.formulations),
-                     "default_formulation": v.default_formulation,
-                     "variants": list(v.variants), "capabilities": list(v.capabilities)})
-    if args.json:
-        print(json.dumps(rows))
-        return 0
-    for r in rows:
-        forms = ", ".join(f"{f}*" if f == r["default_formulation"] else f
-                          for f in r["formulations"])
-        print(f"{r['name']:<16} {r['title']}")
-        print(f"{'':<16} formulations: {forms}; variants: {', '.join(r['variants']) or '-'}")
-        print(f"{'':<16} capabilities: {', '.join(r['capabilities']) or '-'}")
-    print("(* default formulation; a variant is loaded as NAME:VARIANT)")
-    return 0
-
-
-def _squat(args: argparse.Namespace) -> int:
-    from shipsim.squat import DEFAULT_METHOD, METHODS, SquatInput, squat_table
-    from shipsim.vessel.loader import load_vessel
-
-    v = load_vessel(args.vessel)
-    p = v.particulars
-    if not (math.isfinite(args.depth) and args.depth > p["d"]):
-        raise InputError(f"--depth {args.depth:g}: expected a depth beyond {v.name}'s "
-                         f"draught {p['d']:g} m")
-    if not (math.isfinite(args.step) and args.step > 0.0):
-        raise InputError(f"--step {args.step:g}: expected a speed step > 0 kn")
-    top = (math.ceil(units.ms_to_knots(v.U_0)) if args.max_speed is None
-           else args.max_speed)
-    n = int(math.floor(top / args.step + 1e-9))
-    speeds = [round(args.step * (i + 1), 6) for i in range(n)]
-    s = SquatInput(L=p["L_pp"], B=p["B"], d=p["d"], C_B=p["C_b"], h=args.depth,
-                   width=args.width)
-    rows = squat_table(s, speeds)
-    if args.json:
-        print(json.dumps(rows))
-        return 0
-    names = list(METHODS)
-    print(f"{v.name}: h = {args.depth:g} m, h/d = {args.depth / p['d']:.3g}, "
-          + ("open water" if args.width is None else f"channel width {args.width:g} m")
-          + f"; default method {DEFAULT_METHOD}")
-    print(f"{'kn':>6} {'F_nh':>6} " + " ".join(f"{n + ' sq/ukc':>18}" for n in names))
-    for r in rows:
-        sq_, uk = r["squat_m"], r["ukc_m"]
-        assert isinstance(sq_, dict) and isinstance(uk, dict)
-        print(f"{r['speed_kn']:>6g} {r['F_nh']:>6.3f} "
-              + " ".join(f"{sq_[n]:>8.2f}/{uk[n]:<9.2f}" for n in names))
-    return 0
-
-
-def _dispatch(args: argparse.Namespace) -> int:
-    from shipsim.manoeuvres.harbour import backing, lateral_shift, short_turn, stopping
+def _standard_manoeuvre(args: argparse.Namespace) -> Manoeuvre | None:
+    """The manoeuvre of an IMO standard command (turning circle, zig-zag, spiral,
+    acceleration, stopping), or None for any other command."""
+    from shipsim.manoeuvres.harbour import stopping
     from shipsim.manoeuvres.standard import direct_spiral, reverse_spiral, turning_circle
     from shipsim.manoeuvres.standard import zigzag as zigzag_manoeuvre
 
-    if args.command == "vessels":
-        return _vessels(args)
-    if args.command == "vessel":
-        return _vessel_cmd(args)
-    if args.command == "squat":
-        return _squat(args)
     if args.command == "turning-circle":
         rudder = _rudder(args, TURNING_RUDDER_DEG)
-        return _run(args, turning_circle(rudder=units.deg_to_rad(rudder), side=args.side))
+        return turning_circle(rudder=units.deg_to_rad(rudder), side=args.side)
     if args.command == "zigzag":
         rudder = _rudder(args, ZIGZAG_RUDDER_DEG)
         heading = rudder if args.heading is None else args.heading
-        return _run(args, zigzag_manoeuvre(rudder=units.deg_to_rad(rudder),
-                                           heading=units.deg_to_rad(heading), side=args.side))
+        return zigzag_manoeuvre(rudder=units.deg_to_rad(rudder),
+                                heading=units.deg_to_rad(heading), side=args.side)
     if args.command == "spiral":
-        return _run(args, reverse_spiral() if args.reverse else direct_spiral())
+        return reverse_spiral() if args.reverse else direct_spiral()
     if args.command == "acceleration":
-        return _run(args, _acceleration(args))
-    if args.command == "steady":
-        return _steady(args)
-    if args.command == "run":
-        from shipsim.scenario import load_scenario
+        return _acceleration(args)
+    if args.command == "crash-stop":
+        return stopping(
+            kind=args.kind, astern_fraction=args.astern_fraction,
+            astern_rate=None if args.astern_rpm is None else units.rpm_to_rps(args.astern_rpm),
+            stop_speed=None if args.stop_speed is None else units.knots_to_ms(args.stop_speed))
+    return None
 
-        _check_outputs(args)
-        res = load_scenario(args.scenario).with_depth(
-            args.depth, squat_method=args.squat_method).run()
-        _outputs(args, res)
-        _grounded(res)
-        m = res.metrics()
-        print(json.dumps(m) if args.json else "\n".join(
-            f"  {k:<22} {v:.6g}" if isinstance(v, float) else f"  {k:<22} {v}"
-            for k, v in m.items()))
-        return 0
+
+def _harbour_manoeuvre(args: argparse.Namespace) -> Manoeuvre | None:
+    """The manoeuvre of a harbour command (backing, lateral shift, short turn and the
+    commands of shipsim.manoeuvres.cli), or None for any other command. Backing and the
+    lateral shift start from rest unless --speed is given."""
+    from shipsim.manoeuvres.harbour import backing, lateral_shift, short_turn
+
     if args.command == "backing":
         if args.speed is None:
             args.speed = 0.0
-        return _run(args, backing(astern_rate=None if args.astern_rpm is None
-                                  else units.rpm_to_rps(args.astern_rpm),
-                                  **_given(duration=args.duration)))
+        return backing(astern_rate=None if args.astern_rpm is None
+                       else units.rpm_to_rps(args.astern_rpm),
+                       **_given(duration=args.duration))
     if args.command == "lateral-shift":
         if args.speed is None:
             args.speed = 0.0
-        return _run(args, lateral_shift(side=args.side, **_given(fraction=args.fraction,
-                                                                 duration=args.duration)))
+        return lateral_shift(side=args.side, **_given(fraction=args.fraction,
+                                                      duration=args.duration))
     if args.command == "short-turn":
-        return _run(args, short_turn(mode=args.mode, side=args.side, rate=None
-                                     if args.shaft_rpm is None
-                                     else units.rpm_to_rps(args.shaft_rpm),
-                                     rudder=None if args.rudder is None
-                                     else units.deg_to_rad(args.rudder)))
+        return short_turn(mode=args.mode, side=args.side, rate=None
+                          if args.shaft_rpm is None else units.rpm_to_rps(args.shaft_rpm),
+                          rudder=None if args.rudder is None
+                          else units.deg_to_rad(args.rudder))
     if args.command in HARBOUR_COMMANDS:
         v = _vessel(args)
-        return _run(args, harbour_manoeuvre(args, v.name, v.telegraph))
-    if args.command == "crash-stop":
-        return _run(args, stopping(
-            kind=args.kind, astern_fraction=args.astern_fraction,
-            astern_rate=None if args.astern_rpm is None else units.rpm_to_rps(args.astern_rpm),
-            stop_speed=None if args.stop_speed is None else units.knots_to_ms(args.stop_speed)))
+        return harbour_manoeuvre(args, v.name, v.telegraph)
+    return None
+
+
+#: The commands that run no manoeuvre of this module's own, by name.
+_COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
+    "vessels": vessels_command, "vessel": vessel_command, "squat": squat_command,
+    "steady": steady_command, "run": run_scenario_command, "demo": demo_command,
+    "validate": validate_command, "study": lambda args: int(study_command(args)),
+}
+
+
+def _dispatch(args: argparse.Namespace) -> int:
+    """Run the parsed command: a manoeuvre through :func:`_run`, or the command's handler."""
+    command = _COMMANDS.get(args.command)
+    if command is not None:
+        return command(args)
     if args.command in ("console", "berth", "identify", "booklet"):
         return int(args.handler(args))
-    if args.command == "study":
-        return int(study_command(args))
-    if args.command == "demo":
-        from shipsim.report import demo
-
-        _check_out_folder(args.out, "--out")
-        folder = demo(vessel=args.vessel, out=args.out, depth=args.depth)
-        print(f"report written to {folder / 'report.md'}")
-        return 0
-    if args.command == "validate" and args.case == "destroyer":
-        from shipsim.validation import destroyer as validation_destroyer
-
-        if args.out is not None:
-            _check_out_folder(args.out, "--out")
-        report = validation_destroyer.reproduce(out=args.out)
-        print(json.dumps(report.as_dict()) if args.json else report.format())
-        return 0
-    if args.command == "validate":
-        from shipsim.validation import kcs as validation
-
-        rows, cond = validation.kcs_turning(propeller=args.propeller, formulation=args.formulation)
-        if args.json:
-            print(json.dumps({"conditions": cond, "rows": [
-                {"side": r.side, "quantity": r.quantity, "simulated": r.simulated,
-                 "experiment": r.experiment, "cfd": r.cfd, "error": r.error,
-                 "cfd_error": r.cfd_error} for r in rows]}))
-        else:
-            print(validation.format_table(rows, cond))
-        return 0
-    raise AssertionError(args.command)
+    man = _standard_manoeuvre(args) or _harbour_manoeuvre(args)
+    if man is None:
+        raise AssertionError(args.command)
+    return _run(args, man)
 
 
 #: Smallest non-zero propeller rate an option takes [rpm] (one turn in about two years): the
