@@ -92,79 +92,9 @@ def order_schema(*, max_rudder: float, max_rate: float, min_rate: float = 0.0,
     [rad] each side, whose propeller turns from ``min_rate`` (negative: astern) to
     ``max_rate`` [1/s] and whose plant takes up to ``max_fuel`` [kg/s]; ``replay`` adds the
     ``replay`` message (play, pause, seek) of :mod:`shipsim.console.replay`."""
-    wind_from = _num(0.0, _TWO_PI, "rad", "direction the wind comes FROM, clockwise from the "
-                     "earth x axis", open_hi=True)
-    current_to = _num(0.0, _TWO_PI, "rad", "direction the current sets TOWARDS, clockwise "
-                      "from the earth x axis", open_hi=True)
-    position = _num(-MAX_POSITION, MAX_POSITION, "m", "earth-fixed position")
-    action = {"enum": ["start", "pause"]}
-    messages = [
-        _message("rudder", "rudder order (switches the autopilot off)",
-                 {"order": _num(-max_rudder, max_rudder, "rad",
-                                "rudder order, positive to starboard")}, ["order"]),
-        _message("autopilot", "engage (holding 'heading', or the present heading) or "
-                 "disengage the heading autopilot",
-                 {"engaged": {"type": "boolean"},
-                  "heading": _num(0.0, _TWO_PI, "rad", "set heading", open_hi=True)},
-                 ["engaged"]),
-        _message("engine", "engine order: propeller rate, or fuel flow on a gas-turbine plant",
-                 {"rate": _num(min_rate, max_rate, "1/s",
-                               "propeller-rate order, negative astern"),
-                  "fuel_flow": _num(0.0, max_fuel, "kg/s", "fuel-flow order"),
-                  "shaft": {"type": "string", "maxLength": 32,
-                            "description": "one shaft by name (default: every shaft)"}}, [],
-                 oneOf=[{"required": ["rate"]}, {"required": ["fuel_flow"]}]),
-        _message("thruster", "thruster order: one thruster by index or name; thrust as a "
-                 "fraction of its T_max or force [N]",
-                 {"index": {"type": "integer", "minimum": 0, "maximum": MAX_THRUSTERS - 1},
-                  "name": {"type": "string", "maxLength": 32, "description": "thruster name"},
-                  "thrust": _num(-1.0, 1.0, "1", "thrust as a fraction of the maximum, "
-                                 "positive to starboard"),
-                  "force": _num(-MAX_THRUST, MAX_THRUST, "N", "thrust, positive to "
-                                "starboard (at most the thruster's T_max)")}, [],
-                 allOf=[{"oneOf": [{"required": ["index"]}, {"required": ["name"]}]},
-                        {"oneOf": [{"required": ["thrust"]}, {"required": ["force"]}]}]),
-        _message("wind", "true wind (mean), optionally gusty",
-                 {"speed": _num(0.0, MAX_WIND, "m/s", "mean wind speed"),
-                  "direction": wind_from,
-                  "gusts": {"enum": list(GUSTS), "description": "gust spectrum about the mean "
-                            "(shipsim.Environment.gust_spectrum; none: steady)"},
-                  "gust_seed": {"type": "integer", "minimum": 0, "maximum": 2**31 - 1,
-                                "description": "seed of the gust phases"}},
-                 ["speed", "direction"]),
-        _message("current", "uniform current",
-                 {"speed": _num(0.0, MAX_CURRENT, "m/s", "current speed"),
-                  "direction": current_to}, ["speed", "direction"]),
-        _message("fault", "instructor: set or clear a fault",
-                 {"kind": {"enum": list(FAULTS)}, "active": {"type": "boolean"},
-                  "name": {"type": "string", "maxLength": 32,
-                           "description": "the shaft or thruster (shaft, thruster faults)"}},
-                 ["kind", "active"]),
-        _message("traffic", "instructor: add (or replace) a traffic ship following waypoints "
-                 "at constant speed, or remove one by name",
-                 {"action": {"enum": ["add", "remove"]},
-                  "name": {"type": "string", "maxLength": 32, "description": "its name"},
-                  "speed": _num(0.0, MAX_TRAFFIC_SPEED, "m/s", "speed over ground"),
-                  "length": _num(1.0, 500.0, "m", "length drawn on the chart"),
-                  "waypoints": {"type": "array", "maxItems": MAX_WAYPOINTS,
-                                "items": {"type": "array", "minItems": 2, "maxItems": 2,
-                                          "items": position},
-                                "description": "[[x, y], ...] earth-fixed [m]; the first is "
-                                               "the start"}},
-                 ["action", "name"]),
-        _message("reposition", "instructor: move own ship (keeps its velocities)",
-                 {"x": position, "y": position,
-                  "heading": _num(0.0, _TWO_PI, "rad", "new heading", open_hi=True)},
-                 ["x", "y"]),
-        _message("reset", "instructor: own ship back to its starting state and orders", {},
-                 []),
-        _message("run", "start or pause the simulation clock", {"action": action}, ["action"]),
-        _message("speedup", "multiple of real time",
-                 {"factor": _num(MIN_SPEEDUP, MAX_SPEEDUP, "1", "simulated / wall time")},
-                 ["factor"]),
-        _message("record", "start or stop recording the session",
-                 {"action": {"enum": ["start", "stop"]}}, ["action"]),
-    ]
+    messages = [*_ship_orders(max_rudder=max_rudder, max_rate=max_rate, min_rate=min_rate,
+                              max_fuel=max_fuel),
+                *_environment_orders(), *_instructor_orders(), *_session_orders()]
     if replay:
         messages.append(_message(
             "replay", "replay: play, pause or seek (to t) the recording",
@@ -173,6 +103,103 @@ def order_schema(*, max_rudder: float, max_rate: float, min_rate: float = 0.0,
             ["action"]))
     return {"$schema": "https://json-schema.org/draft/2020-12/schema",
             "title": "shipsim console order", "oneOf": messages}
+
+
+def _ship_orders(*, max_rudder: float, max_rate: float, min_rate: float,
+                 max_fuel: float) -> list[dict[str, Any]]:
+    """Own ship's orders: rudder, autopilot, engine (rate or fuel flow), thruster; the
+    vessel's limits bound them (see :func:`order_schema`)."""
+    return [
+    _message("rudder", "rudder order (switches the autopilot off)",
+             {"order": _num(-max_rudder, max_rudder, "rad",
+                            "rudder order, positive to starboard")}, ["order"]),
+    _message("autopilot", "engage (holding 'heading', or the present heading) or "
+             "disengage the heading autopilot",
+             {"engaged": {"type": "boolean"},
+              "heading": _num(0.0, _TWO_PI, "rad", "set heading", open_hi=True)},
+             ["engaged"]),
+    _message("engine", "engine order: propeller rate, or fuel flow on a gas-turbine plant",
+             {"rate": _num(min_rate, max_rate, "1/s",
+                           "propeller-rate order, negative astern"),
+              "fuel_flow": _num(0.0, max_fuel, "kg/s", "fuel-flow order"),
+              "shaft": {"type": "string", "maxLength": 32,
+                        "description": "one shaft by name (default: every shaft)"}}, [],
+             oneOf=[{"required": ["rate"]}, {"required": ["fuel_flow"]}]),
+    _message("thruster", "thruster order: one thruster by index or name; thrust as a "
+             "fraction of its T_max or force [N]",
+             {"index": {"type": "integer", "minimum": 0, "maximum": MAX_THRUSTERS - 1},
+              "name": {"type": "string", "maxLength": 32, "description": "thruster name"},
+              "thrust": _num(-1.0, 1.0, "1", "thrust as a fraction of the maximum, "
+                             "positive to starboard"),
+              "force": _num(-MAX_THRUST, MAX_THRUST, "N", "thrust, positive to "
+                            "starboard (at most the thruster's T_max)")}, [],
+             allOf=[{"oneOf": [{"required": ["index"]}, {"required": ["name"]}]},
+                    {"oneOf": [{"required": ["thrust"]}, {"required": ["force"]}]}]),
+    ]
+
+
+def _environment_orders() -> list[dict[str, Any]]:
+    """The wind (optionally gusty) and the uniform current."""
+    wind_from = _num(0.0, _TWO_PI, "rad", "direction the wind comes FROM, clockwise from the "
+                     "earth x axis", open_hi=True)
+    current_to = _num(0.0, _TWO_PI, "rad", "direction the current sets TOWARDS, clockwise "
+                      "from the earth x axis", open_hi=True)
+    return [
+    _message("wind", "true wind (mean), optionally gusty",
+             {"speed": _num(0.0, MAX_WIND, "m/s", "mean wind speed"),
+              "direction": wind_from,
+              "gusts": {"enum": list(GUSTS), "description": "gust spectrum about the mean "
+                        "(shipsim.Environment.gust_spectrum; none: steady)"},
+              "gust_seed": {"type": "integer", "minimum": 0, "maximum": 2**31 - 1,
+                            "description": "seed of the gust phases"}},
+             ["speed", "direction"]),
+    _message("current", "uniform current",
+             {"speed": _num(0.0, MAX_CURRENT, "m/s", "current speed"),
+              "direction": current_to}, ["speed", "direction"]),
+    ]
+
+
+def _instructor_orders() -> list[dict[str, Any]]:
+    """The instructor's orders: faults, traffic ships, reposition, reset."""
+    position = _num(-MAX_POSITION, MAX_POSITION, "m", "earth-fixed position")
+    return [
+    _message("fault", "instructor: set or clear a fault",
+             {"kind": {"enum": list(FAULTS)}, "active": {"type": "boolean"},
+              "name": {"type": "string", "maxLength": 32,
+                       "description": "the shaft or thruster (shaft, thruster faults)"}},
+             ["kind", "active"]),
+    _message("traffic", "instructor: add (or replace) a traffic ship following waypoints "
+             "at constant speed, or remove one by name",
+             {"action": {"enum": ["add", "remove"]},
+              "name": {"type": "string", "maxLength": 32, "description": "its name"},
+              "speed": _num(0.0, MAX_TRAFFIC_SPEED, "m/s", "speed over ground"),
+              "length": _num(1.0, 500.0, "m", "length drawn on the chart"),
+              "waypoints": {"type": "array", "maxItems": MAX_WAYPOINTS,
+                            "items": {"type": "array", "minItems": 2, "maxItems": 2,
+                                      "items": position},
+                            "description": "[[x, y], ...] earth-fixed [m]; the first is "
+                                           "the start"}},
+             ["action", "name"]),
+    _message("reposition", "instructor: move own ship (keeps its velocities)",
+             {"x": position, "y": position,
+              "heading": _num(0.0, _TWO_PI, "rad", "new heading", open_hi=True)},
+             ["x", "y"]),
+    _message("reset", "instructor: own ship back to its starting state and orders", {},
+             []),
+    ]
+
+
+def _session_orders() -> list[dict[str, Any]]:
+    """The session's orders: run or pause, speed-up, recording."""
+    action = {"enum": ["start", "pause"]}
+    return [
+    _message("run", "start or pause the simulation clock", {"action": action}, ["action"]),
+    _message("speedup", "multiple of real time",
+             {"factor": _num(MIN_SPEEDUP, MAX_SPEEDUP, "1", "simulated / wall time")},
+             ["factor"]),
+    _message("record", "start or stop recording the session",
+             {"action": {"enum": ["start", "stop"]}}, ["action"]),
+    ]
 
 
 def decode(text: str | bytes) -> dict[str, Any]:
