@@ -13,6 +13,7 @@ import math
 import warnings
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -224,8 +225,27 @@ class Simulation:
             return model.forces(raw.states, raw.t)
 
         v = self.model.vessel
+        prov = self._provenance(event)
+        mach = v.machinery
+        return Result.from_raw(raw, forces, provenance=prov, info=dict(self.manoeuvre.info),
+                               aux_names=self.model.aux_names,
+                               engine_state=self.model.engine_state,
+                               gear_ratio=mach["gear_ratio"] if mach is not None else None,
+                               shafts=int(v.propeller.get("shafts") or 1),
+                               thrusters=tuple(name for name, _ in v.thrusters),
+                               roll="roll" in v.capabilities,
+                               azimuths={name: float(t["angle"]) for name, t in v.thrusters
+                                         if t.get("slew_rate") is not None},
+                               extra=extra)
+
+    def _provenance(self, event: grounding.Grounding | None) -> dict[str, Any]:
+        """The result's provenance: vessel (file, hash, formulation, models, capabilities,
+        references), integrator and step, manoeuvre, approach condition, environment, and in
+        shallow water the depth, squat method and under-keel clearance (and the grounding
+        ``event``, if any)."""
+        v = self.model.vessel
         given = self.rate is not None or self.fuel is not None
-        prov = {
+        prov: dict[str, Any] = {
             "shipsim_version": __version__,
             "vessel": v.name, "vessel_title": v.title, "vessel_file": v.path,
             "vessel_sha256": v.sha256, "vessel_sources": v.sources,
@@ -251,30 +271,29 @@ class Simulation:
                      "gust_spectrum": env.gust_spectrum or "none",
                      "gust_seed": env.gust_seed})
         if env.depth is not None:  # deep water keeps today's provenance
-            sq = squat(grounding.squat_input(v, env.depth), self.approach_speed, self.squat_method)
-            if self._holds_deep_rate:
-                prov["U_0_source"] = ("speed held in this depth by the deep-water "
-                                      "self-propulsion rate at the vessel's U_0")
-            prov.update({"water_depth": env.depth, "h_over_d": env.depth / v.particulars["d"],
-                         "model_shallow_water": shallow_water.describe(v),
-                         "references": ", ".join((*v.references,
-                                                  *shallow_water.references(vessel=v))),
-                         "squat_method": self.squat_method, "squat_m_at_U_0": sq,
-                         "squat_references": ", ".join(
-                             (*METHODS[self.squat_method].references, "Tuck1966", "Hooft1974")),
-                         "ukc_m_at_U_0": env.depth - v.particulars["d"] - sq,
-                         **(event.attrs() if event is not None else {})})
-        mach = v.machinery
-        return Result.from_raw(raw, forces, provenance=prov, info=dict(self.manoeuvre.info),
-                               aux_names=self.model.aux_names,
-                               engine_state=self.model.engine_state,
-                               gear_ratio=mach["gear_ratio"] if mach is not None else None,
-                               shafts=int(v.propeller.get("shafts") or 1),
-                               thrusters=tuple(name for name, _ in v.thrusters),
-                               roll="roll" in v.capabilities,
-                               azimuths={name: float(t["angle"]) for name, t in v.thrusters
-                                         if t.get("slew_rate") is not None},
-                               extra=extra)
+            prov.update(self._depth_provenance(env.depth, event))
+        return prov
+
+    def _depth_provenance(self, depth: float,
+                          event: grounding.Grounding | None) -> dict[str, Any]:
+        """Shallow-water provenance: depth, h/d, the shallow-water model and its references,
+        the squat method, squat and UKC at U_0, the grounding event's attributes."""
+        v = self.model.vessel
+        sq = squat(grounding.squat_input(v, depth), self.approach_speed, self.squat_method)
+        out: dict[str, Any] = {}
+        if self._holds_deep_rate:
+            out["U_0_source"] = ("speed held in this depth by the deep-water "
+                                 "self-propulsion rate at the vessel's U_0")
+        out.update({"water_depth": depth, "h_over_d": depth / v.particulars["d"],
+                    "model_shallow_water": shallow_water.describe(v),
+                    "references": ", ".join((*v.references,
+                                             *shallow_water.references(vessel=v))),
+                    "squat_method": self.squat_method, "squat_m_at_U_0": sq,
+                    "squat_references": ", ".join(
+                        (*METHODS[self.squat_method].references, "Tuck1966", "Hooft1974")),
+                    "ukc_m_at_U_0": depth - v.particulars["d"] - sq,
+                    **(event.attrs() if event is not None else {})})
+        return out
 
 
 #: RK4's stability limit on the negative real axis: h |lambda| <= 2.785 [-].
