@@ -32,13 +32,9 @@ not alongside.
 
 from __future__ import annotations
 
-import argparse
-import json
 import math
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
@@ -51,6 +47,7 @@ from shipsim.control.allocation import (
     allocate,
     total_force,
 )
+from shipsim.control.berthing_cli import berth_command
 from shipsim.control.dp import _stitch
 from shipsim.control.linearise import actuator_inputs
 from shipsim.engine import layout as Lo
@@ -58,6 +55,7 @@ from shipsim.engine.bind import bind
 from shipsim.engine.core import BoundModel, RawRun, advance
 from shipsim.engine.state import I_DELTA, I_N, I_N2, I_PSI, I_R, I_TS1, I_U, I_V, I_X, I_Y
 from shipsim.environment import Environment
+from shipsim.plotting.berthing import plot_berthing
 from shipsim.vessel.loader import Vessel, load_vessel
 
 __all__ = ["FENDER", "TOLERANCES", "Berth", "BerthingRun", "berth_command",
@@ -283,17 +281,119 @@ def berthing(vessel: str | Vessel, *, berth: Berth | None = None, side: Side = "
     env = environment if environment is not None else Environment()
     b = berth if berth is not None else default_berth(v, side=side)
     model = bind(v, env)
-    P = model.P
-    L, B = v.L_pp, v.particulars["B"]
-    names = tuple(a.name for a in actuator_inputs(model))
-    if not bow_thruster:
-        names = tuple(n for n in names
-                      if not any(n == t and float(d["x"]) > 0.0 for t, d in v.thrusters))
+    names = _actuator_names(model, bow_thruster)
     thr_names = [t for t, _ in v.thrusters]
     s = np.array(model.steady_state(speed) if speed > 0.0 else model.straight_state(0.0, 0.0),
                  dtype=np.float64)
-    # designated course to the off-berth point, leaving the start along the ship's course
-    # over ground (in a current not its heading)
+    if lateral_speed is None:
+        lateral_speed = LATERAL_SPEED if bow_thruster else 0.5 * LATERAL_SPEED
+    plan = _plan(model, env, b, s, lateral_speed=lateral_speed, period=period)
+    ref = _Reference(u_ref=plan.speed)
+    integ = np.zeros(3)
+    settled_since: float | None = None
+    runs: list[RawRun] = []
+    phases: list[str] = []
+    ref_log: list[tuple[float, float, float]] = []
+    t = 0.0
+    while t < max_time - 1e-9:
+        target = _reference(plan, ref, s, t)
+        ref_log.append((float(target[0][0]), float(target[0][1]), target[1]))
+        demand, e = _force_demand(model, plan, env, s, target, integ)
+        cmd, residual = _allocate(model, s, demand, names, ARM_L * v.L_pp, 3)
+        # anti-windup: integrate only the axes the actuators could meet (within 5 %)
+        h = min(control_dt, max_time - t)
+        met = np.abs(residual) <= 0.05 * np.maximum(np.abs(demand), 1.0)
+        integ += h * e * met
+        raw = advance(model, s, duration=h, dt=min(dt, h), t0=t,
+                      rudder_order=cmd.get("delta", 0.0), rate_order=cmd.get("n", 0.0),
+                      rate_order_2=cmd.get("n_2"),
+                      thruster_orders=tuple(cmd.get(n, 0.0) for n in thr_names))
+        if ref.phase == "approach":
+            ref.s_ref += ref.u_ref * h
+        runs.append(raw)
+        phases.append(ref.phase)
+        s = raw.states[-1].copy()
+        t = float(raw.t[-1])
+        if ref.phase == "hold":
+            settled_since = _settled_since(v, b, env, s, t, settled_since)
+            if (settled_since is not None and t - settled_since >= SETTLE_S) \
+                    or t - ref.t_hold0 > HOLD_MAX_S:
+                break
+    run = _stitch(runs)
+    return BerthingRun(raw=run, berth=b, waypoints=plan.waypoints, course=plan.course.xy,
+                       reference=np.array(ref_log), phases=tuple(phases), actuators=names,
+                       metrics=_run_metrics(model, b, env, run, settled_since, names), vessel=v)
+
+
+def _actuator_names(model: BoundModel, bow_thruster: bool) -> tuple[str, ...]:
+    """The actuators the controller orders (shipsim.control.linearise.actuator_inputs);
+    without ``bow_thruster`` not the thrusters forward of midship."""
+    names = tuple(a.name for a in actuator_inputs(model))
+    if not bow_thruster:
+        names = tuple(n for n in names if not any(n == t and float(d["x"]) > 0.0
+                                                  for t, d in model.vessel.thrusters))
+    return names
+
+
+def _run_metrics(model: BoundModel, b: Berth, env: Environment, run: RawRun,
+                 settled_since: float | None, names: tuple[str, ...]) -> dict[str, Any]:
+    """The run's metrics (:func:`_metrics`); a ship not alongside also says why it could not
+    hold the berth, where the actuators cannot meet wind and current there."""
+    metrics = _metrics(model.vessel, b, env, run, settled_since, names)
+    if not metrics["alongside"]:
+        hold = _holding_check(model, b, env, names)
+        if hold:
+            metrics["reason"] = hold + "; " + metrics["reason"]
+    return metrics
+
+
+@dataclass(frozen=True)
+class _Plan:
+    """What stays fixed through a berthing run: the designated course to the off-berth
+    point ``off`` [m] and its waypoints, the speed over ground at the start ``speed``
+    [m/s] and the deceleration ``decel`` [m/s^2] of the schedule, the current's velocity
+    ``cur`` [m/s], the lateral approach (distance ``lat_dist`` [m] in ``lat_T`` [s]), the
+    PID gains per axis (``kp`` [1/s^2], ``kd`` [1/s], ``ki`` [1/s^3]), the sway-yaw inertia
+    matrix ``M`` and the length L [m]."""
+
+    berth: Berth
+    course: _Course
+    waypoints: np.ndarray
+    off: np.ndarray
+    speed: float
+    decel: float
+    cur: np.ndarray
+    lat_dist: float
+    lat_T: float
+    kp: float
+    kd: float
+    ki: float
+    M: np.ndarray
+    L: float
+
+
+@dataclass
+class _Reference:
+    """The moving reference: its ``phase`` (approach, lateral, hold), the distance
+    ``s_ref`` [m] run along the course at speed ``u_ref`` [m/s], and the times [s] the
+    lateral approach and the hold began."""
+
+    u_ref: float
+    phase: str = "approach"
+    s_ref: float = 0.0
+    t_lat0: float = 0.0
+    t_hold0: float = 0.0
+
+
+def _plan(model: BoundModel, env: Environment, b: Berth, s: np.ndarray, *,
+          lateral_speed: float, period: float) -> _Plan:
+    """The designated course from the start state ``s`` to the off-berth point, leaving the
+    start along the ship's course over ground (in a current not its heading), the speed
+    schedule, the lateral approach's duration (minimum jerk: peak speed 1.875 d / T) and
+    the controller's gains for natural ``period`` [s], damping ZETA and integral time
+    TI_PERIODS periods."""
+    v, P = model.vessel, model.P
+    L, B = v.L_pp, v.particulars["B"]
     g0 = _ground_velocity(s[None, :], env)[0]
     speed = float(np.hypot(*g0))
     h0 = math.atan2(g0[1], g0[0]) if speed > 1e-6 else float(s[I_PSI])
@@ -307,107 +407,93 @@ def berthing(vessel: str | Vessel, *, berth: Berth | None = None, side: Side = "
     if speed > 0.0:
         decel = max(decel, speed * speed / (2.0 * course.length))
     lat_dist = STANDOFF_B * B
-    if lateral_speed is None:
-        lateral_speed = LATERAL_SPEED if bow_thruster else 0.5 * LATERAL_SPEED
     lat_T = 1.875 * lat_dist / lateral_speed
     # gains (accelerations per error)
     w = 2.0 * math.pi / period
     kp, kd, ki = w * w, 2.0 * ZETA * w, w * w / (TI_PERIODS * period)
     M = np.array([[P[Lo.P_A11], P[Lo.P_A12]], [P[Lo.P_A21], P[Lo.P_A22]]])
-    integ = np.zeros(3)
-    s_ref, u_ref = 0.0, speed
-    phase, t_lat0, t_hold0 = "approach", 0.0, 0.0
-    settled_since: float | None = None
-    runs: list[RawRun] = []
-    phases: list[str] = []
-    ref_log: list[tuple[float, float, float]] = []
-    t = 0.0
-    alloc_iter = 3
-    while t < max_time - 1e-9:
-        # --- reference: position, heading, earth velocity and acceleration, yaw rate
-        if phase == "approach":
-            left = course.length - s_ref
-            u_ref = min(speed, math.sqrt(max(2.0 * decel * left, 0.0)))
-            p_ref, h_ref, kappa = course.at(s_ref)
-            tang = np.array([math.cos(h_ref), math.sin(h_ref)])
-            a_along = -decel if u_ref < speed else 0.0
-            v_ref = u_ref * tang
-            a_ref = a_along * tang + u_ref * u_ref * kappa * np.array([-tang[1], tang[0]])
-            r_ref = u_ref * kappa
-            # crab: head along the velocity through the water, faded out with the speed
-            wv = v_ref - cur
-            nrm = np.array([-tang[1], tang[0]])
-            los = math.atan2(float((p_ref - s[[I_X, I_Y]]) @ nrm), L)  # back onto the course
-            crab = max(-MAX_CRAB, min(MAX_CRAB,
-                                      _wrap(math.atan2(wv[1], wv[0]) - h_ref) + los))
-            h_ref += crab * (u_ref / speed if speed > 0.0 else 0.0)
-            if left <= 1e-3 or u_ref < 1e-3:
-                phase, t_lat0 = "lateral", t
-        if phase in ("lateral", "hold"):
-            tau = min((t - t_lat0) / lat_T, 1.0)
-            frac = 10 * tau**3 - 15 * tau**4 + 6 * tau**5
-            dfrac = (30 * tau**2 - 60 * tau**3 + 30 * tau**4) / lat_T if tau < 1.0 else 0.0
-            ddfrac = (60 * tau - 180 * tau**2 + 120 * tau**3) / lat_T**2 if tau < 1.0 else 0.0
-            p_ref = off + frac * lat_dist * b.normal
-            h_ref, r_ref = b.heading, 0.0
-            v_ref = dfrac * lat_dist * b.normal
-            a_ref = ddfrac * lat_dist * b.normal
-            if phase == "lateral" and tau >= 1.0:
-                phase, t_hold0 = "hold", t
-        ref_log.append((float(p_ref[0]), float(p_ref[1]), h_ref))
-        # --- errors in the body frame (ground-referenced velocities)
-        psi = float(s[I_PSI])
-        c, sn = math.cos(psi), math.sin(psi)
-        rot = np.array([[c, sn], [-sn, c]])  # earth -> body
-        g = _ground_velocity(s[None, :], env)[0]
-        e_pos = rot @ (p_ref - s[[I_X, I_Y]])
-        e_vel = rot @ (v_ref - g)
-        e_psi = _wrap(h_ref - psi)
-        e = np.array([e_pos[0], e_pos[1], e_psi])
-        ed = np.array([e_vel[0], e_vel[1], r_ref - s[I_R]])
-        a_ff = np.concatenate([rot @ a_ref, [0.0]])
-        acc = a_ff + kp * e + kd * ed + ki * integ
-        # --- force the actuators must give
-        full = actuator_columns(model, s, rel_step=0.02)
-        other = total_force(model, s[None, :])[0] - full.force
-        u, vv, r = float(s[I_U]), float(s[I_V]), float(s[I_R])
-        X = P[Lo.P_MU] * acc[0] - P[Lo.P_CVR] * vv * r - P[Lo.P_CRR] * r * r - other[0]
-        YN = M @ acc[1:] + np.array([P[Lo.P_CUR] * u * r, P[Lo.P_CNUR] * u * r]) - other[1:]
-        demand = np.array([X, YN[0], YN[1]])
-        cmd, residual = _allocate(model, s, demand, names, ARM_L * L, alloc_iter)
-        # anti-windup: integrate only the axes the actuators could meet (within 5 %)
-        h = min(control_dt, max_time - t)
-        met = np.abs(residual) <= 0.05 * np.maximum(np.abs(demand), 1.0)
-        integ += h * e * met
-        raw = advance(model, s, duration=h, dt=min(dt, h), t0=t,
-                      rudder_order=cmd.get("delta", 0.0), rate_order=cmd.get("n", 0.0),
-                      rate_order_2=cmd.get("n_2"),
-                      thruster_orders=tuple(cmd.get(n, 0.0) for n in thr_names))
-        if phase == "approach":
-            s_ref += u_ref * h
-        runs.append(raw)
-        phases.append(phase)
-        s = raw.states[-1].copy()
-        t = float(raw.t[-1])
-        if phase == "hold":
-            ok = _criteria(v, b, env, s)
-            if ok:
-                settled_since = t if settled_since is None else settled_since
-                if t - settled_since >= SETTLE_S:
-                    break
-            else:
-                settled_since = None
-            if t - t_hold0 > HOLD_MAX_S:
-                break
-    run = _stitch(runs)
-    metrics = _metrics(v, b, env, run, settled_since, names)
-    if not metrics["alongside"]:
-        hold = _holding_check(model, b, env, names)
-        if hold:
-            metrics["reason"] = hold + "; " + metrics["reason"]
-    return BerthingRun(raw=run, berth=b, waypoints=waypoints, course=course.xy,
-                       reference=np.array(ref_log), phases=tuple(phases), actuators=names,
-                       metrics=metrics, vessel=v)
+    return _Plan(berth=b, course=course, waypoints=waypoints, off=off, speed=speed,
+                 decel=decel, cur=cur, lat_dist=lat_dist, lat_T=lat_T, kp=kp, kd=kd, ki=ki,
+                 M=M, L=L)
+
+
+_Target = tuple[np.ndarray, float, np.ndarray, np.ndarray, float]
+
+
+def _reference(plan: _Plan, ref: _Reference, s: np.ndarray, t: float) -> _Target:
+    """The reference at time ``t`` [s]: position [m], heading [rad], earth velocity [m/s]
+    and acceleration [m/s^2], yaw rate [rad/s]; moves ``ref`` on to the lateral approach at
+    the end of the course and to the hold at the end of the lateral approach."""
+    b = plan.berth
+    if ref.phase == "approach":
+        speed = plan.speed
+        left = plan.course.length - ref.s_ref
+        ref.u_ref = u_ref = min(speed, math.sqrt(max(2.0 * plan.decel * left, 0.0)))
+        p_ref, h_ref, kappa = plan.course.at(ref.s_ref)
+        tang = np.array([math.cos(h_ref), math.sin(h_ref)])
+        a_along = -plan.decel if u_ref < speed else 0.0
+        v_ref = u_ref * tang
+        a_ref = a_along * tang + u_ref * u_ref * kappa * np.array([-tang[1], tang[0]])
+        r_ref = u_ref * kappa
+        # crab: head along the velocity through the water, faded out with the speed
+        wv = v_ref - plan.cur
+        nrm = np.array([-tang[1], tang[0]])
+        los = math.atan2(float((p_ref - s[[I_X, I_Y]]) @ nrm), plan.L)  # back onto the course
+        crab = max(-MAX_CRAB, min(MAX_CRAB,
+                                  _wrap(math.atan2(wv[1], wv[0]) - h_ref) + los))
+        h_ref += crab * (u_ref / speed if speed > 0.0 else 0.0)
+        if left <= 1e-3 or u_ref < 1e-3:
+            ref.phase, ref.t_lat0 = "lateral", t
+    if ref.phase in ("lateral", "hold"):
+        lat_T, lat_dist = plan.lat_T, plan.lat_dist
+        tau = min((t - ref.t_lat0) / lat_T, 1.0)
+        frac = 10 * tau**3 - 15 * tau**4 + 6 * tau**5
+        dfrac = (30 * tau**2 - 60 * tau**3 + 30 * tau**4) / lat_T if tau < 1.0 else 0.0
+        ddfrac = (60 * tau - 180 * tau**2 + 120 * tau**3) / lat_T**2 if tau < 1.0 else 0.0
+        p_ref = plan.off + frac * lat_dist * b.normal
+        h_ref, r_ref = b.heading, 0.0
+        v_ref = dfrac * lat_dist * b.normal
+        a_ref = ddfrac * lat_dist * b.normal
+        if ref.phase == "lateral" and tau >= 1.0:
+            ref.phase, ref.t_hold0 = "hold", t
+    return p_ref, h_ref, v_ref, a_ref, r_ref
+
+
+def _force_demand(model: BoundModel, plan: _Plan, env: Environment, s: np.ndarray,
+                  target: _Target, integ: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The force (X [N], Y [N], N [N m]) the actuators must give at state ``s`` to follow
+    ``target``: the PID acceleration on the body-frame errors (ground-referenced
+    velocities; ``integ`` the integrated errors) plus the reference's own acceleration,
+    times the inertia with the centripetal terms, less the non-actuator force; and the
+    errors (surge [m], sway [m], heading [rad])."""
+    P = model.P
+    p_ref, h_ref, v_ref, a_ref, r_ref = target
+    psi = float(s[I_PSI])
+    c, sn = math.cos(psi), math.sin(psi)
+    rot = np.array([[c, sn], [-sn, c]])  # earth -> body
+    g = _ground_velocity(s[None, :], env)[0]
+    e_pos = rot @ (p_ref - s[[I_X, I_Y]])
+    e_vel = rot @ (v_ref - g)
+    e_psi = _wrap(h_ref - psi)
+    e = np.array([e_pos[0], e_pos[1], e_psi])
+    ed = np.array([e_vel[0], e_vel[1], r_ref - s[I_R]])
+    a_ff = np.concatenate([rot @ a_ref, [0.0]])
+    acc = a_ff + plan.kp * e + plan.kd * ed + plan.ki * integ
+    full = actuator_columns(model, s, rel_step=0.02)
+    other = total_force(model, s[None, :])[0] - full.force
+    u, vv, r = float(s[I_U]), float(s[I_V]), float(s[I_R])
+    X = P[Lo.P_MU] * acc[0] - P[Lo.P_CVR] * vv * r - P[Lo.P_CRR] * r * r - other[0]
+    YN = plan.M @ acc[1:] + np.array([P[Lo.P_CUR] * u * r, P[Lo.P_CNUR] * u * r]) - other[1:]
+    return np.array([X, YN[0], YN[1]]), e
+
+
+def _settled_since(v: Vessel, b: Berth, env: Environment, s: np.ndarray, t: float,
+                   since: float | None) -> float | None:
+    """While holding: the time [s] the success criteria have held since (None: not met
+    at ``t``)."""
+    if _criteria(v, b, env, s):
+        return t if since is None else since
+    return None
 
 
 def _holding_check(model: BoundModel, b: Berth, env: Environment,
@@ -486,95 +572,3 @@ def _metrics(v: Vessel, b: Berth, env: Environment, run: RawRun, settled: float 
         reasons.append("criteria not held for the settling time")
     m["reason"] = "; ".join(reasons) if reasons else None
     return m
-
-
-def plot_berthing(run: BerthingRun, *, save: str | Path | None = None,
-                  n_outlines: int = 10) -> Any:
-    """Plan view of a berthing run: the designated course and its waypoints, the midship
-    track, hull outlines along it, the berth outline and the quay line (y_0 to the right,
-    x_0 up, metres)."""
-    from shipsim.plotting.figures import _finish, _new_figure, _style, hull_outline
-
-    v, b = run.vessel, run.berth
-    st = run.raw.states
-    hx, hy = hull_outline(v.L_pp, v.particulars["B"])
-    with _style():
-        fig = _new_figure(7.0, 7.0)
-        ax = fig.add_subplot(1, 1, 1)
-        ax.plot(run.course[:, 1], run.course[:, 0], "--", color="0.5", lw=1.0,
-                label="designated course")
-        ax.plot(run.waypoints[:, 1], run.waypoints[:, 0], "o", color="0.5", ms=4)
-        ax.plot(st[:, I_Y], st[:, I_X], color="C0", lw=1.5, label="midship track")
-        idx = np.unique(np.linspace(0, len(st) - 1, n_outlines).astype(int))
-        for i in idx:
-            c, sn = math.cos(st[i, I_PSI]), math.sin(st[i, I_PSI])
-            ax.plot(st[i, I_Y] + sn * hx + c * hy, st[i, I_X] + c * hx - sn * hy,
-                    color="C0", lw=0.7)
-        c, sn = math.cos(b.heading), math.sin(b.heading)
-        ax.plot(b.y + sn * hx + c * hy, b.x + c * hx - sn * hy, color="C3", lw=1.2,
-                ls=":", label="berth")
-        q = np.array([b.x, b.y]) + b.quay_offset(v.particulars["B"]) * b.normal
-        ends = np.array([q - 1.0 * v.L_pp * b.tangent, q + 1.0 * v.L_pp * b.tangent])
-        ax.plot(ends[:, 1], ends[:, 0], color="k", lw=3.0, label="quay line")
-        m = run.metrics
-        ax.set_title(f"{v.name}: berthing, "
-                     f"{'alongside' if m['alongside'] else 'NOT alongside'} "
-                     f"after {m['time_s']:.0f} s")
-        ax.set_xlabel("y_0 [m]")
-        ax.set_ylabel("x_0 [m]")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.legend(loc="best", framealpha=0.9)
-    return _finish(fig, save)
-
-
-def _pair(flag: str, text: str | None) -> tuple[float, float]:
-    if text is None:
-        return 0.0, 0.0
-    try:
-        kn, deg = (float(x) for x in text.split(":"))
-    except ValueError:
-        raise ValueError(f"{flag} {text!r}: expected SPEED_KN:DIRECTION_DEG") from None
-    if not (math.isfinite(kn) and kn >= 0.0 and math.isfinite(deg)):
-        raise ValueError(f"{flag} {text!r}: speed must be >= 0 kn and the direction finite")
-    return units.knots_to_ms(kn), units.deg_to_rad(deg)
-
-
-def berth_command(args: argparse.Namespace) -> int:
-    """Handler of ``shipsim berth``."""
-    from shipsim import grounding
-    from shipsim.simulation import check_depth
-    from shipsim.squat import DEFAULT_METHOD
-
-    v = load_vessel(args.vessel)
-    if args.berth is None:
-        b = default_berth(v, side=args.side)
-    else:
-        try:
-            x, y, h = (float(p) for p in args.berth.split(":"))
-        except ValueError:
-            raise ValueError(f"--berth {args.berth!r}: expected X:Y:HEADING (m, m, deg)") \
-                from None
-        b = Berth(x=x, y=y, heading=units.deg_to_rad(h), side=args.side)
-    cur, wind = _pair("--current", args.current), _pair("--wind", args.wind)
-    env = Environment(current_speed=cur[0], current_direction=cur[1], wind_speed=wind[0],
-                      wind_direction=wind[1], depth=getattr(args, "depth", None))
-    speed = APPROACH_SPEED if args.speed is None else units.knots_to_ms(args.speed)
-    check_depth(v, env, speed)
-    run = berthing(v, berth=b, environment=env, bow_thruster=not args.no_bow_thruster,
-                   speed=speed)
-    if env.depth is not None:
-        extra, event = grounding.summary(run.raw, v, env.depth, DEFAULT_METHOD)
-        run.metrics.update(extra)
-        if event is not None:
-            print(f"shipsim: {event.one_line()}", file=sys.stderr)
-    if args.plot is not None:
-        plot_berthing(run, save=args.plot)
-    m = run.metrics
-    if args.json:
-        print(json.dumps(m))
-    else:
-        print(f"{v.name}: berthing at ({b.x:.1f} m, {b.y:.1f} m, "
-              f"{math.degrees(b.heading):.1f} deg), quay to {b.side}")
-        for k, val in m.items():
-            print(f"  {k:<28} {val:.4g}" if isinstance(val, float) else f"  {k:<28} {val}")
-    return 0

@@ -16,7 +16,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -130,50 +130,20 @@ def identify(vessel: str | Path | Vessel, runs: Sequence[Run | str | Path], *,
     free_c = resolve_free(start, list(free))
     if not free_c:
         raise ShipsimError("identify: no coefficients freed (--free)")
-    if method == "output-error":
-        from shipsim.identify.output_error import fit_output_error
-
-        fit = fit_output_error(start, free_c, recs, bootstrap=bootstrap,
-                               block_seconds=block_seconds, seed=seed,
-                               refine_initial=refine_initial)
-        values, sd_j, sd_b, cov = fit.values, fit.jacobian_std, fit.bootstrap_std, fit.covariance
-        cond, residuals = fit.condition_number, fit.residuals
-        details: dict[str, Any] = {
-            "optimizer": {"nfev": fit.nfev, "message": fit.message},
-            "bootstrap": {"replicates": bootstrap, "block_seconds": block_seconds,
-                          "seed": seed},
-            "noise_estimate": [{"position_m": sp, "heading_deg": math.degrees(sh)}
-                               for sp, sh in fit.sigmas]}
-    else:
-        from shipsim.identify.regression import fit_regression
-
-        reg = fit_regression(start, free_c, recs, ridge=ridge, bootstrap=bootstrap,
-                             block_seconds=block_seconds, seed=seed)
-        values, sd_j, sd_b, cov = reg.values, reg.ols_std, reg.bootstrap_std, reg.covariance
-        cond = reg.condition_number
-        details = {"regression": reg.details,
-                   "bootstrap": {"replicates": bootstrap, "block_seconds": block_seconds,
-                                 "seed": seed}}
-        residuals = []
+    fit = (_fit_output_error(start, free_c, recs, bootstrap=bootstrap,
+                             block_seconds=block_seconds, seed=seed,
+                             refine_initial=refine_initial)
+           if method == "output-error" else
+           _fit_regression(start, free_c, recs, ridge=ridge, bootstrap=bootstrap,
+                           block_seconds=block_seconds, seed=seed))
+    values, sd_j, sd_b, cov, cond, residuals, details = fit
     fitted = vessel_with(start, free_c, values)
     if method == "regression":
         from shipsim.identify.output_error import fit_output_error
 
         replay = fit_output_error(fitted, [], recs, bootstrap=0)
         residuals = replay.residuals
-    run_rows, all_pos, all_psi = [], [], []
-    for rec, res in zip(recs, residuals, strict=True):
-        pos = np.hypot(res[:, 0], res[:, 1])
-        all_pos.append(pos)
-        all_psi.append(res[:, 2])
-        run_rows.append({"name": rec.name, "samples": len(rec),
-                         "duration_s": float(rec.t[-1] - rec.t[0]),
-                         "position_rms_m": float(np.sqrt(np.mean(pos ** 2))),
-                         "heading_rms_deg": math.degrees(float(np.sqrt(np.mean(res[:, 2] ** 2)))),
-                         **({"source": rec.meta["source"]} if "source" in rec.meta else {})})
-    pos_all, psi_all = np.concatenate(all_pos), np.concatenate(all_psi)
-    rms = {"position_m": float(np.sqrt(np.mean(pos_all ** 2))),
-           "heading_deg": math.degrees(float(np.sqrt(np.mean(psi_all ** 2))))}
+    run_rows, rms = _residual_table(recs, residuals)
     ident = Identification(method=method, start=start, vessel=fitted, free=tuple(free_c),
                            values=np.asarray(values), uncertainty_jacobian=np.asarray(sd_j),
                            uncertainty_bootstrap=None if sd_b is None else np.asarray(sd_b),
@@ -187,3 +157,73 @@ def identify(vessel: str | Path | Vessel, runs: Sequence[Run | str | Path], *,
         rows = _validate(start, fitted, _runs(validate))
         ident = replace(ident, validation=tuple(rows))
     return ident
+
+
+class _Fit(NamedTuple):
+    """What either method gives :func:`identify`: the fitted values, their standard
+    deviations (Jacobian or OLS; bootstrap, or None), covariance, condition number, the
+    residuals per run (output error; empty for regression, replayed after) and details."""
+
+    values: np.ndarray
+    sd_jacobian: np.ndarray
+    sd_bootstrap: np.ndarray | None
+    covariance: np.ndarray
+    condition_number: float
+    residuals: list[np.ndarray]
+    details: dict[str, Any]
+
+
+def _fit_output_error(start: Vessel, free_c: list[FreeCoefficient], recs: list[Run], *,
+                      bootstrap: int, block_seconds: float, seed: int,
+                      refine_initial: bool) -> _Fit:
+    """The output-error fit (shipsim.identify.output_error) with its optimizer, bootstrap
+    and noise-estimate details."""
+    from shipsim.identify.output_error import fit_output_error
+
+    fit = fit_output_error(start, free_c, recs, bootstrap=bootstrap,
+                           block_seconds=block_seconds, seed=seed,
+                           refine_initial=refine_initial)
+    details: dict[str, Any] = {
+        "optimizer": {"nfev": fit.nfev, "message": fit.message},
+        "bootstrap": {"replicates": bootstrap, "block_seconds": block_seconds,
+                      "seed": seed},
+        "noise_estimate": [{"position_m": sp, "heading_deg": math.degrees(sh)}
+                           for sp, sh in fit.sigmas]}
+    return _Fit(fit.values, fit.jacobian_std, fit.bootstrap_std, fit.covariance,
+                fit.condition_number, fit.residuals, details)
+
+
+def _fit_regression(start: Vessel, free_c: list[FreeCoefficient], recs: list[Run], *,
+                    ridge: float | None, bootstrap: int, block_seconds: float,
+                    seed: int) -> _Fit:
+    """The regression on accelerations (shipsim.identify.regression) with its details; no
+    residuals yet (the fitted vessel is replayed by :func:`identify`)."""
+    from shipsim.identify.regression import fit_regression
+
+    reg = fit_regression(start, free_c, recs, ridge=ridge, bootstrap=bootstrap,
+                         block_seconds=block_seconds, seed=seed)
+    details = {"regression": reg.details,
+               "bootstrap": {"replicates": bootstrap, "block_seconds": block_seconds,
+                             "seed": seed}}
+    return _Fit(reg.values, reg.ols_std, reg.bootstrap_std, reg.covariance,
+                reg.condition_number, [], details)
+
+
+def _residual_table(recs: list[Run], residuals: list[np.ndarray]
+                    ) -> tuple[list[dict[str, Any]], dict[str, float]]:
+    """Per run (name, samples, duration, position and heading RMS, source) and over all
+    runs (position [m] and heading [deg] RMS) from the residuals (samples, 3: x, y, psi)."""
+    run_rows, all_pos, all_psi = [], [], []
+    for rec, res in zip(recs, residuals, strict=True):
+        pos = np.hypot(res[:, 0], res[:, 1])
+        all_pos.append(pos)
+        all_psi.append(res[:, 2])
+        run_rows.append({"name": rec.name, "samples": len(rec),
+                         "duration_s": float(rec.t[-1] - rec.t[0]),
+                         "position_rms_m": float(np.sqrt(np.mean(pos ** 2))),
+                         "heading_rms_deg": math.degrees(float(np.sqrt(np.mean(res[:, 2] ** 2)))),
+                         **({"source": rec.meta["source"]} if "source" in rec.meta else {})})
+    pos_all, psi_all = np.concatenate(all_pos), np.concatenate(all_psi)
+    rms = {"position_m": float(np.sqrt(np.mean(pos_all ** 2))),
+           "heading_deg": math.degrees(float(np.sqrt(np.mean(psi_all ** 2))))}
+    return run_rows, rms
