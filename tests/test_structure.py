@@ -118,3 +118,36 @@ def test_allow_lists_name_real_offenders() -> None:
     stale += [f for f in FUNCTION_ALLOW if FUNCTIONS.get(f, 0) <= MAX_FUNCTION_LINES]
     assert not stale, f"allow-list entries no longer over the limit (remove them): {stale}"
     assert all(reason.strip() for reason in (*MODULE_ALLOW.values(), *FUNCTION_ALLOW.values()))
+
+
+def test_entry_points_survive_the_split() -> None:
+    """``python -m shipsim`` runs the command (shipsim/__main__.py), and the console script's
+    target (pyproject: ``shipsim = "shipsim.cli:main"``) and the names tests and users import
+    from the split modules' old homes are still there."""
+    import os
+    import subprocess
+    import sys
+    import tomllib
+
+    from shipsim import cli, result
+    from shipsim.control import berthing
+    from shipsim.manoeuvres import standard
+    from shipsim.metrics import standard as metrics_standard
+    from shipsim.plotting import figures
+
+    project = tomllib.loads((SRC.parents[1] / "pyproject.toml").read_text(encoding="utf-8"))
+    assert project["project"]["scripts"]["shipsim"] == "shipsim.cli:main"
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(SRC.parent), os.environ.get("PYTHONPATH", "")])}
+    done = subprocess.run([sys.executable, "-m", "shipsim", "--help"], capture_output=True,
+                          text=True, env=env, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("usage: shipsim")
+    assert callable(cli.main) and callable(cli._parser) and callable(cli._vessel)
+    assert cli.TURNING_RUDDER_DEG == 35.0 and cli.ZIGZAG_RUDDER_DEG == 10.0  # MSC.137(76)
+    assert result.IMO_STOPPING_L == 15.0  # MSC.137(76) 5.3.3
+    assert berthing.berth_command is not None and berthing.plot_berthing is not None
+    assert standard.FuelOrder.__module__ == "shipsim.manoeuvres.orders"
+    assert metrics_standard.TurningMetrics.__module__ == "shipsim.metrics.results"
+    assert all(callable(getattr(figures, n)) for n in ("_finish", "_new_figure", "_style",
+                                                        "hull_outline"))
