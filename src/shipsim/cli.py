@@ -1,5 +1,9 @@
 """The command line: parses arguments, converts units (through shipsim.units), calls the public
-API, prints. Knots, degrees and rpm live here and in reports only."""
+API, prints. Knots, degrees and rpm live here and in reports only.
+
+This module holds :func:`main`, the dispatch and the manoeuvre commands (their options
+checked, the simulation built and run); the parser is :mod:`shipsim.cli_parser`, the commands
+that run no manoeuvre of their own and the shared output checks :mod:`shipsim.cli_commands`."""
 
 from __future__ import annotations
 
