@@ -267,7 +267,7 @@ def test_every_validation_figure_converged_on_halving_the_step(
     """Every figure of ``shipsim validate destroyer`` (zig-zag, turn, spiral, acceleration
     from rest by a fuel ramp) changes by less than 0.1 % when every default step is halved
     (the default is the hull bound L/U/10; the shaft rate, integrated by an integrating
-    factor in kernel._rk4_shaft, is left out of BoundModel.fastest_mode)."""
+    factor in step._rk4_shaft, is left out of BoundModel.fastest_mode)."""
     full = {(r.case, r.quantity): r.shipsim for r in report.rows}
     default = shipsim.BoundModel.default_step
     monkeypatch.setattr(shipsim.BoundModel, "default_step",

@@ -256,7 +256,7 @@ class BoundModel:
         """Indices of the states the engine does not integrate by classical RK4, so that
         they cannot bound the step: a lag steering gear's angle and the thrusters' thrust
         (closed form at the stage times, models.actuator), a plant's shaft rate (integrating
-        factor, kernel._rk4_shaft) and the azimuth steering angles (ramped exactly)."""
+        factor, step._rk4_shaft) and the azimuth steering angles (ramped exactly)."""
         out = [I_AZ1, I_AZ2]
         if self.P[Lo.P_GEAR] == RU.GEAR_LAG:
             out.append(I_DELTA)
