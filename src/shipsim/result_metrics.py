@@ -11,6 +11,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from shipsim.metrics import standard as mt
+from shipsim.metrics.interp import (
+    _crossings,
+    _fd_derivative,
+    _hermite_at,
+    _time_at_distance,
+)
 from shipsim.units import KNOT, ms_to_knots
 
 if TYPE_CHECKING:
@@ -158,38 +164,55 @@ def _pull_out(res: Result) -> dict[str, Any]:
 
 
 def _acceleration(res: Result) -> dict[str, Any]:
-    t, U, x = res["time"], res["U"], res["x"]
+    """Start and end speed, the time and the distance along the initial course to 90 % of
+    the speed change, and the times to the 5-kn levels; instants on the cubic Hermite
+    interpolant between samples (slopes from 5-point differences), not the next sample."""
+    t, U, x = (np.asarray(res[k], dtype=float) for k in ("time", "U", "x"))
     U0, U1 = float(U[0]), float(U[-1])
     target = U0 + ACCELERATION_FRACTION * (U1 - U0)
-    crossed = np.nonzero((U - target) * np.sign(U1 - U0) >= 0)[0]
-    i = int(crossed[0]) if crossed.size else len(t) - 1
+    tc = _first_crossing(t, U, target, rising=U1 >= U0)
     L = float(res.attrs["L_pp"])
+    if tc is None:  # no speed change: the end of the run
+        tc, xc = float(t[-1]), float(x[-1])
+    else:
+        xc = _hermite_at(t, x, _fd_derivative(t, x), tc)
     return {"U_start_kn": ms_to_knots(U0), "U_end_kn": ms_to_knots(U1),
-            "time_to_90pct_s": float(t[i] - t[0]), "distance_to_90pct_L": float((x[i] - x[0]) / L),
+            "time_to_90pct_s": float(tc - t[0]), "distance_to_90pct_L": float((xc - x[0]) / L),
             "time_to_kn": _time_to_knots(t, U)}
+
+
+def _first_crossing(t: np.ndarray, f: np.ndarray, level: float, *, rising: bool
+                    ) -> float | None:
+    """First time [s] the Hermite interpolant of f (5-point slopes) reaches level."""
+    times = _crossings(t, f, _fd_derivative(t, f), level, upward=rising, after=float(t[0]))
+    return times[0] if times else None
 
 
 #: Speeds [kn] are reported in acceleration runs at these steps: the first time each multiple
 #: of TIME_TO_KN_STEP between the start and the end speed is crossed.
 TIME_TO_KN_STEP: float = 5.0
+#: A level is reported only if it lies at least this far [kn] from the start speed: a level
+#: within it (15 kn from a 15.0017 kn approach) is the approach speed itself, and its
+#: crossing time, on a speed curve that leaves the start with zero slope, would be set by
+#: the rounding of the approach (shipsim's choice).
+TIME_TO_KN_MARGIN: float = 0.1
 
 
 def _time_to_knots(t: np.ndarray, U: np.ndarray) -> dict[str, float]:
-    """First time [s] (linear interpolation between samples) at which the speed crosses each
-    multiple of TIME_TO_KN_STEP knots between the start and the end speed."""
-    kn = np.asarray(U) / KNOT
+    """First time [s] (on the Hermite interpolant between samples) at which the speed crosses
+    each multiple of TIME_TO_KN_STEP knots between the start and the end speed, at least
+    TIME_TO_KN_MARGIN from the start speed."""
+    kn = np.asarray(U, dtype=float) / KNOT
     lo, hi = sorted((float(kn[0]), float(kn[-1])))
     out: dict[str, float] = {}
-    rising = kn[-1] >= kn[0]
+    rising = bool(kn[-1] >= kn[0])
     for level in np.arange(np.ceil(lo / TIME_TO_KN_STEP) * TIME_TO_KN_STEP, hi + 1e-12,
                            TIME_TO_KN_STEP):
-        g = (kn - level) if rising else (level - kn)
-        idx = np.nonzero(g >= 0.0)[0]
-        if idx.size == 0 or level == kn[0]:
+        if abs(level - kn[0]) < TIME_TO_KN_MARGIN:
             continue
-        j = int(idx[0])
-        tj = t[j] if j == 0 else t[j - 1] + (t[j] - t[j - 1]) * (-g[j - 1]) / (g[j] - g[j - 1])
-        out[f"{level:g}"] = float(tj - t[0])
+        tc = _first_crossing(t, kn, float(level), rising=rising)
+        if tc is not None:
+            out[f"{level:g}"] = float(tc - t[0])
     return out
 
 
@@ -258,16 +281,16 @@ BACKING_MARKS_L: tuple[float, ...] = (1.0, 2.0, 3.0)
 
 
 def _backing(res: Result) -> dict[str, Any]:
-    """Heading deviation [deg] when the ship has gone 1, 2 and 3 ship lengths astern (track
-    distance, linear interpolation; None if not reached), and the astern speed reached."""
-    x, y, psi, t = res["x"], res["y"], res["psi"], res["time"]
+    """Heading deviation [deg] when the ship has gone 1, 2 and 3 ship lengths astern (the
+    Hermite track's arc length; the heading's Hermite interpolant with slope r at that
+    instant; None if not reached), and the astern speed reached."""
+    t, x, y, psi, r = (np.asarray(res[k], dtype=float) for k in ("time", "x", "y", "psi", "r"))
     L = float(res.attrs["L_pp"])
-    dist = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))]) / L
     out: dict[str, Any] = {}
     for mark in BACKING_MARKS_L:
-        key = f"heading_deviation_{mark:g}L_deg"
-        out[key] = (math.degrees(float(np.interp(mark, dist, psi - psi[0])))
-                    if dist[-1] >= mark else None)
+        tm = _time_at_distance(t, x, y, mark * L)
+        out[f"heading_deviation_{mark:g}L_deg"] = (
+            None if tm is None else math.degrees(_hermite_at(t, psi, r, tm) - float(psi[0])))
     out["astern_speed_final_mps"] = float(-res["u"][-1])
     out["time_s"] = float(t[-1] - t[0])
     return out

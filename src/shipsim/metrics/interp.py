@@ -151,3 +151,41 @@ def _arc_length(t: FloatArray, x: FloatArray, y: FloatArray, ta: float, tb: floa
 
 
 # --------------------------------------------------------------------------- turning circle
+
+
+def _speed_on(t: FloatArray, xy: tuple[FloatArray, FloatArray],
+              slopes: tuple[FloatArray, FloatArray], k: Any, s: Any) -> Any:
+    """|d(x, y)/dt| [m/s] of the Hermite track on intervals k at fractions s (broadcast)."""
+    speed2 = 0.0
+    for f, fd in zip(xy, slopes, strict=True):
+        a, b, c, _ = _hermite_coeffs(t, f, fd, k)
+        speed2 = speed2 + ((3 * a * s + 2 * b) * s + c) ** 2
+    return np.sqrt(speed2) / (t[k + 1] - t[k])
+
+
+def _time_at_distance(t: FloatArray, x: FloatArray, y: FloatArray, dist: float) -> float | None:
+    """First time [s] at which the Hermite track through (x, y) (slopes from 5-pt FD) has run
+    ``dist`` [m] from its start; None if it never does. Interval lengths by 8-point
+    Gauss-Legendre, the point within the interval by bisection on its partial length."""
+    xy = (x, y)
+    slopes = (_fd_derivative(t, x), _fd_derivative(t, y))
+    k = np.arange(t.size - 1)
+    h = t[1:] - t[:-1]
+    seg = h * (_speed_on(t, xy, slopes, k[:, None], _GL_S[None, :]) @ _GL_W01)
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    if cum[-1] < dist:
+        return None
+    j = int(np.clip(np.searchsorted(cum, dist, side="right") - 1, 0, t.size - 2))
+    rem = dist - cum[j]
+
+    def part(s: float) -> float:  # length from t[j] to t[j] + s h[j]
+        return float(s * h[j] * (_speed_on(t, xy, slopes, j, s * _GL_S) @ _GL_W01))
+
+    lo, hi = 0.0, 1.0
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        if part(mid) < rem:
+            lo = mid
+        else:
+            hi = mid
+    return float(t[j] + 0.5 * (lo + hi) * h[j])
