@@ -5,6 +5,8 @@ from __future__ import annotations
 import os
 import sys
 import time
+from collections.abc import Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -89,14 +91,7 @@ def _run_locked(study: Study, cases: Any, out: Path, scheduler: Any, workers: in
     else:
         results = run_dask(study, cases.names, cases.values, pending, scheduler=scheduler,
                            threads_per_task=workers or 1, on_lost=on_lost)
-    ran = 0
-    pause_after = _pause_after()
-    for res in results:
-        store.write_chunk(res)
-        ran += 1
-        bar.update(res.status.size, _failed(res))
-        if ran == pause_after:
-            _pause(store.folder)
+    ran = _write_all(store, results, bar)
     if lost:
         raise RuntimeError(f"{len(lost)} chunk(s) lost on the cluster; rerun with the same "
                            f"output folder {store.folder} to compute them")
@@ -105,6 +100,28 @@ def _run_locked(study: Study, cases: Any, out: Path, scheduler: Any, workers: in
                     n_failed=int(ds.attrs["n_failed"]), chunks_total=len(chunks),
                     chunks_skipped=len(chunks) - len(pending), chunks_run=ran,
                     chunks_lost=len(lost), seconds=time.perf_counter() - t0)
+
+
+def _write_all(store: Store, results: Iterator[ChunkResult], bar: Progress) -> int:
+    """Write each finished chunk in a helper thread while the next one is computed (its
+    fsync then waits beside the engine, not before it); at most one write is in flight, and
+    every write has finished (or raised) when this returns. Returns the chunks written."""
+    ran = 0
+    pause_after = _pause_after()
+    with ThreadPoolExecutor(max_workers=1) as writer:
+        pending: Future[None] | None = None
+        for res in results:
+            if pending is not None:
+                pending.result()
+            pending = writer.submit(store.write_chunk, res)
+            ran += 1
+            bar.update(res.status.size, _failed(res))
+            if ran == pause_after:
+                pending.result()
+                _pause(store.folder)
+        if pending is not None:
+            pending.result()
+    return ran
 
 
 #: Testing hook: with this environment variable set to k, a run pauses after writing its

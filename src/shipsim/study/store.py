@@ -80,6 +80,9 @@ class Store:
         self.study = study
         self.chunk_size = chunk_size
         self.chunks_dir = folder / "chunks"
+        #: Chunks written by this run, kept as written: the final write joins them without
+        #: reading their files back (chunks of an earlier run are read from disk).
+        self._written: dict[int, Mapping[str, np.ndarray]] = {}
 
     @classmethod
     def open(cls, folder: str | Path, study: Study) -> Store:
@@ -151,6 +154,7 @@ class Store:
                 np.savez(fh, **arrays)
                 fh.flush()
                 os.fsync(fh.fileno())
+        self._written[res.index] = arrays
 
     def failures_on_disk(self) -> int:
         """Failed cases among the finished chunks."""
@@ -168,8 +172,9 @@ class Store:
 
     # ---- final outputs --------------------------------------------------------------------
     def finalize(self, cases: CaseTable) -> xr.Dataset:
-        """Join the chunks into the labelled dataset; write study.nc and metrics.parquet."""
-        parts = [self._load(i) for i, _, _ in self.chunks()]
+        """Join the chunks into the labelled dataset; write study.nc and metrics.parquet.
+        The chunks this run wrote are joined from memory, the others read from their files."""
+        parts = [self._written.get(i) or self._load(i) for i, _, _ in self.chunks()]
         cat = {k: np.concatenate([p[k] for p in parts]) for k in ("metrics", "status",
                                                                    "errors", "rate", "dt")}
         series = _join_series(parts) if self.study.output.timeseries else None
