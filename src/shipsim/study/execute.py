@@ -168,19 +168,27 @@ def _stack(index: int, start: int, n: int, ok: list[int], rows: list[Any],
 _local = threading.local()
 
 
+#: Headroom of a fresh record buffer over the capacity asked for [1]: the chunks of a study
+#: differ a little in their smallest step (the capacity follows it), so a buffer made with
+#: this margin is reused by the next chunks instead of being allocated (and its pages first
+#: touched, a page fault each, under the engine's threads) again for every chunk.
+BUFFER_HEADROOM = 1.25
+
+
 def _buffers(n: int, cap: int, n_steps: int) -> tuple[np.ndarray, ...]:
-    """Record buffers for the engine, reused by the calling thread while the shape fits (a
-    fresh allocation costs its first touch in every batch)."""
-    cap = 64 * math.ceil(cap / 64)
-    key = (n, cap, n_steps)
+    """Record buffers for the engine (first n rows, at least cap records each), reused by the
+    calling thread while they are large enough; a larger capacity changes no result (the
+    kernel only reports a full buffer)."""
     cached = getattr(_local, "buffers", None)
-    if cached is None or cached[0] != key:
-        bufs = (np.empty((n, cap)), np.empty((n, cap, N_STATE)),
-                np.empty((n, cap), dtype=np.int64), np.empty((n, cap, Lo.N_ORD)),
-                np.empty((n, n_steps)), np.empty((n, n_steps), dtype=np.int64),
-                np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64))
-        _local.buffers = cached = (key, bufs)
-    return cached[1]
+    if cached is None or cached[0][0] < n or cached[0][1] < cap or cached[0][2] != n_steps:
+        rows = max(n, cached[0][0] if cached is not None else 0)
+        width = 64 * math.ceil(BUFFER_HEADROOM * cap / 64)
+        bufs = (np.empty((rows, width)), np.empty((rows, width, N_STATE)),
+                np.empty((rows, width), dtype=np.int64), np.empty((rows, width, Lo.N_ORD)),
+                np.empty((rows, n_steps)), np.empty((rows, n_steps), dtype=np.int64),
+                np.empty(rows, dtype=np.int64), np.empty(rows, dtype=np.int64))
+        _local.buffers = cached = ((rows, width, n_steps), bufs)
+    return tuple(b[:n] for b in cached[1])
 
 
 def execute(study: Study, batch: _Batch, *, threads: int | None = None) -> ChunkResult:
