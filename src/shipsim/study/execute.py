@@ -32,6 +32,7 @@ from shipsim.engine.core import BoundModel, bind, integrate, self_propulsion_rat
 from shipsim.engine.state import N_STATE, STATE_FIELDS
 from shipsim.simulation import check_depth, shallow_approach_speed
 from shipsim.study import _reduce
+from shipsim.study._blocks import run_blocks
 from shipsim.study.scenario import apply_parameters, scaled_vessel
 from shipsim.study.spec import Study
 
@@ -207,10 +208,9 @@ def execute(study: Study, batch: _Batch, *, threads: int | None = None) -> Chunk
     series: list[np.ndarray | None] = [None] * batch.n
     m = batch.ok.size
     if m:
-        t_out, s_out, counts, st = _integrate(batch)
-        good = st == Lo.ST_OK
         out = np.empty((m, n_m))
-        _reduce_all(kind, t_out, s_out, counts, good, batch, slice(None), out)
+        t_out, s_out, counts, st = _integrate(batch, kind, out)
+        good = st == Lo.ST_OK
         for j, c in enumerate(batch.ok):
             status[c] = STATUS_OK if good[j] else STATUS_DIVERGED
             metrics[c] = out[j]
@@ -258,7 +258,13 @@ def _lengths(batch: _Batch) -> np.ndarray:
     return batch.P[:, Lo.P_L].copy()
 
 
-def _integrate(batch: _Batch) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _integrate(batch: _Batch, kind: int, out: np.ndarray
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Integrate the batch and reduce each case into its row of ``out``, block by block on
+    the caller's numba threads (study._blocks: the cores take the next cases as they free
+    up); returns the record buffers, record counts and kernel status per case."""
+    import numba
+
     m, n_steps = batch.SI.shape[0], batch.SI.shape[1]
     cap = int(np.max(np.sum(batch.SF[..., Lo.S_MAX_DURATION], axis=1) / batch.dt
                      + 8.0 * n_steps)) + 16
@@ -266,8 +272,16 @@ def _integrate(batch: _Batch) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
         m, cap, n_steps)
     step_end[:] = math.nan
     step_flag[:] = 0
-    _kernel.run_batch(batch.S0, 0.0, batch.P, batch.dt, batch.SI, batch.SF, t_out, s_out,
-                      step_out, ord_out, step_end, step_flag, status, count)
+
+    def work(a: int, b: int) -> None:
+        r = slice(a, b)
+        _kernel.run_batch(batch.S0[r], 0.0, batch.P[r], batch.dt[r], batch.SI[r], batch.SF[r],
+                          t_out[r], s_out[r], step_out[r], ord_out[r], step_end[r],
+                          step_flag[r], status[r], count[r])
+        _reduce_all(kind, t_out[r], s_out[r], count[r], status[r] == Lo.ST_OK, batch, r,
+                    out[r])
+
+    run_blocks(m, int(numba.get_num_threads()), work)
     return t_out, s_out, count, status
 
 
