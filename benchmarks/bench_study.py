@@ -14,6 +14,8 @@ through the compiled batch and reduction alone on 2 threads (``execute`` chunk b
 ``study_over_engine`` their ratio (target <= 1.25); ``speedup_1_to_2`` the whole study 1 to
 2 workers against ``machine_speedup_1_to_2``, a pure compute numba ``prange`` loop 1 to 2
 threads measured interleaved in the same run (target: speed-up >= 0.9 of the machine's).
+``machine_dense_speedup_1_to_2`` (a diagnostic, no target) is the same for a throughput-bound
+loop: see machine_scaling.
 
 The study: N turns at approach speeds drawn uniformly from 15-16 kn (seeded), so every case
 needs its own self-propulsion root and packing, as in a real sweep.
@@ -149,7 +151,15 @@ def engine_whole(study: Study, repeat: int) -> dict[str, float]:
 
 def machine_scaling(repeat: int) -> dict[str, float]:
     """A pure compute prange loop (no memory traffic, no Python), 1 and 2 threads
-    interleaved, best of ``repeat``: what this machine's two cores give right now."""
+    interleaved, best of ``repeat``: what this machine's two cores give right now.
+
+    ``machine_speedup_1_to_2`` is the latency-bound loop (one dependent chain of sin calls,
+    the figure of the issue 14 target); ``machine_dense_speedup_1_to_2`` a throughput-bound
+    one (eight independent multiply-add chains, the floating-point units kept busy as an RK4
+    right-hand side keeps them). If two "cores" share one physical core's units (SMT
+    siblings, which a VM can present as cores), the dense figure falls well below 2 while
+    the latency-bound one stays near 2: the engine's scaling is then bounded by the dense
+    figure, not by the other."""
     import numba
 
     @numba.njit(parallel=True, cache=False)
@@ -160,18 +170,34 @@ def machine_scaling(repeat: int) -> dict[str, float]:
                 x = math.sin(x + 1e-7 * k + 1e-9 * i)
             out[i] = x
 
+    @numba.njit(parallel=True, cache=False)
+    def dense(n: int, out: np.ndarray) -> None:
+        for i in numba.prange(out.shape[0]):
+            a0 = a1 = a2 = a3 = 1.0 + 1e-9 * i
+            a4 = a5 = a6 = a7 = 2.0 + 1e-9 * i
+            for _ in range(n):
+                a0, a1, a2, a3 = a0 * 0.9999999 + 1e-7, a1 * 0.9999998 + 2e-7, \
+                    a2 * 0.9999997 + 3e-7, a3 * 0.9999996 + 4e-7
+                a4, a5, a6, a7 = a4 * 0.9999995 + 5e-7, a5 * 0.9999994 + 6e-7, \
+                    a6 * 0.9999993 + 7e-7, a7 * 0.9999992 + 8e-7
+            out[i] = a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7
+
     out = np.empty(64)
     spin(10, out)
-    best = {1: math.inf, 2: math.inf}
+    dense(10, out)
+    best = {(k, th): math.inf for k in ("spin", "dense") for th in (1, 2)}
     for _ in range(repeat):
         for threads in (1, 2):
             numba.set_num_threads(threads)
-            t = time.perf_counter()
-            spin(200_000, out)
-            best[threads] = min(best[threads], time.perf_counter() - t)
+            for key, run in (("spin", lambda: spin(200_000, out)),
+                             ("dense", lambda: dense(400_000, out))):
+                t = time.perf_counter()
+                run()
+                best[key, threads] = min(best[key, threads], time.perf_counter() - t)
     numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
-    return {"machine_1_thread_s": best[1], "machine_2_threads_s": best[2],
-            "machine_speedup_1_to_2": best[1] / best[2]}
+    return {"machine_1_thread_s": best["spin", 1], "machine_2_threads_s": best["spin", 2],
+            "machine_speedup_1_to_2": best["spin", 1] / best["spin", 2],
+            "machine_dense_speedup_1_to_2": best["dense", 1] / best["dense", 2]}
 
 
 def main() -> None:
