@@ -35,6 +35,7 @@ from shipsim.study import _reduce
 from shipsim.study._blocks import run_blocks
 from shipsim.study.scenario import apply_parameters, scaled_vessel
 from shipsim.study.spec import Study
+from shipsim.study.steps import default_steps
 
 __all__ = ["ChunkResult", "STATUS_DIVERGED", "STATUS_FAILED", "STATUS_OK", "run_chunk"]
 
@@ -122,6 +123,7 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
     pairs = list(roots)
     rates, root_errors = self_propulsion_rates([models[k] for k, _ in pairs],
                                                np.array([u for _, u in pairs]))
+    steps = {} if scen.dt is not None else _steps(models, pairs, rates)
     ok: list[int] = []
     rows: list[tuple[BoundModel, np.ndarray, np.ndarray, np.ndarray, float, float, float,
                      float]] = []
@@ -132,7 +134,7 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
             continue
         try:
             n0 = float(rates[j])
-            dt = scen.dt if scen.dt is not None else m.default_step(U)
+            dt = scen.dt if scen.dt is not None else steps.get((key, U)) or m.default_step(U)
             si, sf = man.pack(L=m.vessel.L_pp, U0=U, n0=n0)
         except Exception as exc:  # noqa: BLE001 -- any set-up error fails this case only
             errors[c] = _message(exc)
@@ -141,6 +143,25 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
         rows.append((m, m.straight_state(U, n0), si, sf, dt, U,
                      float(man.info.get("heading", math.nan)), n0))
     return _stack(index, start, n, ok, rows, errors)
+
+
+def _steps(models: dict[Any, BoundModel], pairs: list[tuple[Any, float]],
+           rates: np.ndarray) -> dict[tuple[Any, float], float]:
+    """Default steps of the chunk's distinct (vessel, speed) pairs, each vessel's speeds in one
+    call of study.steps.default_steps (a vessel whose call raises is left out: its cases
+    then take BoundModel.default_step one by one, and fail alone if it raises)."""
+    out: dict[tuple[Any, float], float] = {}
+    for key, m in models.items():
+        idx = [j for j, (k, _) in enumerate(pairs) if k == key]
+        if not idx:
+            continue
+        U = np.array([pairs[j][1] for j in idx])
+        try:
+            h = default_steps(m, U, rates[idx])
+        except Exception:  # noqa: BLE001, S112 -- each case then reports its own error
+            continue
+        out.update({pairs[j]: float(h[i]) for i, j in enumerate(idx)})
+    return out
 
 
 def _message(exc: BaseException) -> str:
