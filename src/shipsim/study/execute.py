@@ -232,15 +232,17 @@ def execute(study: Study, batch: _Batch, *, threads: int | None = None) -> Chunk
         out = np.empty((m, n_m))
         t_out, s_out, counts, st = _integrate(batch, kind, out)
         good = st == Lo.ST_OK
-        for j, c in enumerate(batch.ok):
-            status[c] = STATUS_OK if good[j] else STATUS_DIVERGED
-            metrics[c] = out[j]
-            if not good[j]:
-                k = max(int(counts[j]) - 1, 0)
-                errors[c] = (f"SimulationDiverged: at t = {t_out[j, k]:.6g} s (non-finite or "
-                             "unphysical state); try a smaller step or check the coefficients")
-            elif study.output.timeseries:
-                series[c] = _resample(t_out[j, :counts[j]], s_out[j, :counts[j]], ts_dt)
+        status[batch.ok] = np.where(good, STATUS_OK, STATUS_DIVERGED)
+        metrics[batch.ok] = out
+        for j in np.flatnonzero(~good):
+            k = max(int(counts[j]) - 1, 0)
+            errors[int(batch.ok[j])] = (
+                f"SimulationDiverged: at t = {t_out[j, k]:.6g} s (non-finite or unphysical "
+                "state); try a smaller step or check the coefficients")
+        if study.output.timeseries:
+            for j in np.flatnonzero(good):
+                series[int(batch.ok[j])] = _resample(t_out[j, :counts[j]],
+                                                     s_out[j, :counts[j]], ts_dt)
         _rerun_full(study, batch, kind, status, metrics, errors, st)
     ts = _pad(series) if study.output.timeseries else None
     return ChunkResult(index=batch.index, start=batch.start, metrics=metrics, status=status,
