@@ -190,10 +190,10 @@ def _stack(index: int, start: int, n: int, ok: list[int], rows: list[Any],
 _local = threading.local()
 
 
-#: Headroom of a fresh record buffer over the capacity asked for [1]: the chunks of a study
-#: differ a little in their smallest step (the capacity follows it), so a buffer made with
-#: this margin is reused by the next chunks instead of being allocated (and its pages first
-#: touched, a page fault each, under the engine's threads) again for every chunk.
+#: Headroom of a fresh record buffer over the capacity asked for [1]: chunks may differ in
+#: their smallest step (the capacity follows it; a grid over speed) and the last one in size,
+#: so a buffer made with this margin is reused by the next chunks instead of being allocated
+#: (and its pages first touched, a page fault each, under the engine's threads) again.
 BUFFER_HEADROOM = 1.25
 
 
