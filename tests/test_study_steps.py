@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from shipsim.engine.core import BoundModel, bind, self_propulsion_rates
-from shipsim.study.steps import default_steps
+from shipsim.study.steps import _batch, default_steps
 from shipsim.vessel import load_vessel
 
 
@@ -36,3 +36,14 @@ def test_study_follows_a_changed_single_run_step(monkeypatch: pytest.MonkeyPatch
     rates, _ = self_propulsion_rates([m] * U.size, U)
     monkeypatch.setattr(BoundModel, "default_step", lambda self, u: 0.01 * u)
     assert np.array_equal(default_steps(m, U, rates), 0.01 * U)
+
+
+@pytest.mark.parametrize("name", ["research-vessel", "son-nomoto-container"])
+def test_batch_path_itself_matches(name: str) -> None:
+    """The batch computation itself (not its fallback) gives the single-run steps: if this
+    fails, BoundModel.fastest_mode or default_step changed and study/steps.py must follow it
+    (until then studies of these vessels quietly take the slower single-run method)."""
+    m = bind(load_vessel(name))
+    U = np.linspace(0.5, 1.1, 7) * float(m.vessel.U_0)
+    rates, _ = self_propulsion_rates([m] * U.size, U)
+    assert np.array_equal(_batch(m, U, rates), [m.default_step(float(u)) for u in U])
