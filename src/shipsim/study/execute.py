@@ -32,8 +32,10 @@ from shipsim.engine.core import BoundModel, bind, integrate, self_propulsion_rat
 from shipsim.engine.state import N_STATE, STATE_FIELDS
 from shipsim.simulation import check_depth, shallow_approach_speed
 from shipsim.study import _reduce
+from shipsim.study._blocks import run_blocks
 from shipsim.study.scenario import apply_parameters, scaled_vessel
 from shipsim.study.spec import Study
+from shipsim.study.steps import default_steps
 
 __all__ = ["ChunkResult", "STATUS_DIVERGED", "STATUS_FAILED", "STATUS_OK", "run_chunk"]
 
@@ -121,6 +123,7 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
     pairs = list(roots)
     rates, root_errors = self_propulsion_rates([models[k] for k, _ in pairs],
                                                np.array([u for _, u in pairs]))
+    steps = {} if scen.dt is not None else _steps(models, pairs, rates)
     ok: list[int] = []
     rows: list[tuple[BoundModel, np.ndarray, np.ndarray, np.ndarray, float, float, float,
                      float]] = []
@@ -131,7 +134,7 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
             continue
         try:
             n0 = float(rates[j])
-            dt = scen.dt if scen.dt is not None else m.default_step(U)
+            dt = scen.dt if scen.dt is not None else steps.get((key, U)) or m.default_step(U)
             si, sf = man.pack(L=m.vessel.L_pp, U0=U, n0=n0)
         except Exception as exc:  # noqa: BLE001 -- any set-up error fails this case only
             errors[c] = _message(exc)
@@ -140,6 +143,25 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
         rows.append((m, m.straight_state(U, n0), si, sf, dt, U,
                      float(man.info.get("heading", math.nan)), n0))
     return _stack(index, start, n, ok, rows, errors)
+
+
+def _steps(models: dict[Any, BoundModel], pairs: list[tuple[Any, float]],
+           rates: np.ndarray) -> dict[tuple[Any, float], float]:
+    """Default steps of the chunk's distinct (vessel, speed) pairs, each vessel's speeds in one
+    call of study.steps.default_steps (a vessel whose call raises is left out: its cases
+    then take BoundModel.default_step one by one, and fail alone if it raises)."""
+    out: dict[tuple[Any, float], float] = {}
+    for key, m in models.items():
+        idx = [j for j, (k, _) in enumerate(pairs) if k == key]
+        if not idx:
+            continue
+        U = np.array([pairs[j][1] for j in idx])
+        try:
+            h = default_steps(m, U, rates[idx])
+        except Exception:  # noqa: BLE001, S112 -- each case then reports its own error
+            continue
+        out.update({pairs[j]: float(h[i]) for i, j in enumerate(idx)})
+    return out
 
 
 def _message(exc: BaseException) -> str:
@@ -168,19 +190,27 @@ def _stack(index: int, start: int, n: int, ok: list[int], rows: list[Any],
 _local = threading.local()
 
 
+#: Headroom of a fresh record buffer over the capacity asked for [1]: chunks may differ in
+#: their smallest step (the capacity follows it; a grid over speed) and the last one in size,
+#: so a buffer made with this margin is reused by the next chunks instead of being allocated
+#: (and its pages first touched, a page fault each, under the engine's threads) again.
+BUFFER_HEADROOM = 1.25
+
+
 def _buffers(n: int, cap: int, n_steps: int) -> tuple[np.ndarray, ...]:
-    """Record buffers for the engine, reused by the calling thread while the shape fits (a
-    fresh allocation costs its first touch in every batch)."""
-    cap = 64 * math.ceil(cap / 64)
-    key = (n, cap, n_steps)
+    """Record buffers for the engine (first n rows, at least cap records each), reused by the
+    calling thread while they are large enough; a larger capacity changes no result (the
+    kernel only reports a full buffer)."""
     cached = getattr(_local, "buffers", None)
-    if cached is None or cached[0] != key:
-        bufs = (np.empty((n, cap)), np.empty((n, cap, N_STATE)),
-                np.empty((n, cap), dtype=np.int64), np.empty((n, cap, Lo.N_ORD)),
-                np.empty((n, n_steps)), np.empty((n, n_steps), dtype=np.int64),
-                np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64))
-        _local.buffers = cached = (key, bufs)
-    return cached[1]
+    if cached is None or cached[0][0] < n or cached[0][1] < cap or cached[0][2] != n_steps:
+        rows = max(n, cached[0][0] if cached is not None else 0)
+        width = 64 * math.ceil(BUFFER_HEADROOM * cap / 64)
+        bufs = (np.empty((rows, width)), np.empty((rows, width, N_STATE)),
+                np.empty((rows, width), dtype=np.int64), np.empty((rows, width, Lo.N_ORD)),
+                np.empty((rows, n_steps)), np.empty((rows, n_steps), dtype=np.int64),
+                np.empty(rows, dtype=np.int64), np.empty(rows, dtype=np.int64))
+        _local.buffers = cached = ((rows, width, n_steps), bufs)
+    return tuple(b[:n] for b in cached[1])
 
 
 def execute(study: Study, batch: _Batch, *, threads: int | None = None) -> ChunkResult:
@@ -199,19 +229,20 @@ def execute(study: Study, batch: _Batch, *, threads: int | None = None) -> Chunk
     series: list[np.ndarray | None] = [None] * batch.n
     m = batch.ok.size
     if m:
-        t_out, s_out, counts, st = _integrate(batch)
-        good = st == Lo.ST_OK
         out = np.empty((m, n_m))
-        _reduce_all(kind, t_out, s_out, counts, good, batch, slice(None), out)
-        for j, c in enumerate(batch.ok):
-            status[c] = STATUS_OK if good[j] else STATUS_DIVERGED
-            metrics[c] = out[j]
-            if not good[j]:
-                k = max(int(counts[j]) - 1, 0)
-                errors[c] = (f"SimulationDiverged: at t = {t_out[j, k]:.6g} s (non-finite or "
-                             "unphysical state); try a smaller step or check the coefficients")
-            elif study.output.timeseries:
-                series[c] = _resample(t_out[j, :counts[j]], s_out[j, :counts[j]], ts_dt)
+        t_out, s_out, counts, st = _integrate(batch, kind, out)
+        good = st == Lo.ST_OK
+        status[batch.ok] = np.where(good, STATUS_OK, STATUS_DIVERGED)
+        metrics[batch.ok] = out
+        for j in np.flatnonzero(~good):
+            k = max(int(counts[j]) - 1, 0)
+            errors[int(batch.ok[j])] = (
+                f"SimulationDiverged: at t = {t_out[j, k]:.6g} s (non-finite or unphysical "
+                "state); try a smaller step or check the coefficients")
+        if study.output.timeseries:
+            for j in np.flatnonzero(good):
+                series[int(batch.ok[j])] = _resample(t_out[j, :counts[j]],
+                                                     s_out[j, :counts[j]], ts_dt)
         _rerun_full(study, batch, kind, status, metrics, errors, st)
     ts = _pad(series) if study.output.timeseries else None
     return ChunkResult(index=batch.index, start=batch.start, metrics=metrics, status=status,
@@ -250,7 +281,13 @@ def _lengths(batch: _Batch) -> np.ndarray:
     return batch.P[:, Lo.P_L].copy()
 
 
-def _integrate(batch: _Batch) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _integrate(batch: _Batch, kind: int, out: np.ndarray
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Integrate the batch and reduce each case into its row of ``out``, block by block on
+    the caller's numba threads (study._blocks: the cores take the next cases as they free
+    up); returns the record buffers, record counts and kernel status per case."""
+    import numba
+
     m, n_steps = batch.SI.shape[0], batch.SI.shape[1]
     cap = int(np.max(np.sum(batch.SF[..., Lo.S_MAX_DURATION], axis=1) / batch.dt
                      + 8.0 * n_steps)) + 16
@@ -258,8 +295,16 @@ def _integrate(batch: _Batch) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
         m, cap, n_steps)
     step_end[:] = math.nan
     step_flag[:] = 0
-    _kernel.run_batch(batch.S0, 0.0, batch.P, batch.dt, batch.SI, batch.SF, t_out, s_out,
-                      step_out, ord_out, step_end, step_flag, status, count)
+
+    def work(a: int, b: int) -> None:
+        r = slice(a, b)
+        _kernel.run_batch(batch.S0[r], 0.0, batch.P[r], batch.dt[r], batch.SI[r], batch.SF[r],
+                          t_out[r], s_out[r], step_out[r], ord_out[r], step_end[r],
+                          step_flag[r], status[r], count[r])
+        _reduce_all(kind, t_out[r], s_out[r], count[r], status[r] == Lo.ST_OK, batch, r,
+                    out[r])
+
+    run_blocks(m, int(numba.get_num_threads()), work)
     return t_out, s_out, count, status
 
 
