@@ -123,7 +123,7 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
     pairs = list(roots)
     rates, root_errors = self_propulsion_rates([models[k] for k, _ in pairs],
                                                np.array([u for _, u in pairs]))
-    steps = {} if scen.dt is not None else _steps(models, pairs, rates)
+    steps = _steps(models, pairs, rates)  # also the control period under a given dt
     ok: list[int] = []
     rows: list[tuple[BoundModel, np.ndarray, np.ndarray, np.ndarray, float, float, float,
                      float]] = []
@@ -134,8 +134,10 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
             continue
         try:
             n0 = float(rates[j])
-            dt = scen.dt if scen.dt is not None else steps.get((key, U)) or m.default_step(U)
+            default = steps.get((key, U)) or m.default_step(U)
+            dt = scen.dt if scen.dt is not None else default
             si, sf = man.pack(L=m.vessel.L_pp, U0=U, n0=n0)
+            sf[:, Lo.S_CTRL_PERIOD] = default  # the feedback laws' period, as a single run
         except Exception as exc:  # noqa: BLE001 -- any set-up error fails this case only
             errors[c] = _message(exc)
             continue

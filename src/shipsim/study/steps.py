@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from shipsim.components import rudder as RU
 from shipsim.engine import kernel as _kernel
 from shipsim.engine import layout as Lo
 from shipsim.engine.core import (
@@ -31,7 +30,7 @@ from shipsim.engine.core import (
     STEPS_PER_LU,
     BoundModel,
 )
-from shipsim.engine.state import I_AZ1, I_AZ2, I_N, I_N2, I_U, N_STATE, STATE_FIELDS
+from shipsim.engine.state import I_N, I_N2, I_U, N_STATE, STATE_FIELDS
 from shipsim.models._jit import jit
 
 __all__ = ["default_steps"]
@@ -75,12 +74,11 @@ def _batch(model: BoundModel, U: np.ndarray, rates: np.ndarray) -> np.ndarray:
             S[:, I_N2] = rates[held]
         J = np.empty((S.shape[0], N_STATE, N_STATE))
         _jacobians(S, model.P, _typical(model), JACOBIAN_REL_STEP, J)
-        keep = np.array([i for i in range(N_STATE) if i not in (I_AZ1, I_AZ2)])
+        leave_out = model.exact_states()  # as BoundModel.fastest_mode
+        keep = np.array([i for i in range(N_STATE) if i not in leave_out])
         ev = np.linalg.eigvals(J[:, keep[:, None], keep[None, :]])
         mag = np.where(np.isfinite(ev), np.abs(ev), 0.0)
         rate[held] = np.max(mag, axis=1)
-    if model.P[Lo.P_GEAR] == RU.GEAR_LAG:
-        rate = np.maximum(rate, float(model.P[Lo.P_GEAR_K]))
     limited = rate > 0.0
     h[limited] = np.minimum(h[limited], FAST_MODE_MARGIN * RK4_STABILITY_LIMIT / rate[limited])
     for i in np.flatnonzero(slow):  # the steady point at U_0: as a single run
