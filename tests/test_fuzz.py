@@ -93,8 +93,9 @@ def assert_clear(argv: list[str]) -> tuple[int, str]:
     if rc == 2:
         errors = [ln for ln in err.splitlines() if "error:" in ln]
         assert len(errors) == 1, (argv, err)
-        if errors[0].startswith("shipsim: error: "):  # ours: one line, notes aside
-            lines = [ln for ln in err.splitlines() if not ln.startswith("note:")]
+        if errors[0].startswith("shipsim: error: "):  # ours: one line, notes and warnings
+            lines = [ln for ln in err.splitlines()  # (about the input, before it) aside
+                     if not ln.startswith(("note:", "shipsim: warning:"))]
             assert lines == errors, (argv, err)
         else:  # argparse's usage error (a value that is not a number, a bad choice)
             assert "usage:" in err, (argv, err)

@@ -61,6 +61,8 @@ def _first_root01(coeffs: Sequence[float]) -> float | None:
 def _fd_derivative(t: FloatArray, f: FloatArray) -> FloatArray:
     """df/dt at the samples from the local 5-point interpolating polynomial (4th order)."""
     n = t.size
+    if n < 2:  # one sample: no slope to take
+        return np.zeros_like(f, dtype=float)
     if n < 5:
         return np.gradient(f, t)
     idx = np.clip(np.arange(n) - 2, 0, n - 5)[:, None] + np.arange(5)
@@ -167,6 +169,8 @@ def _time_at_distance(t: FloatArray, x: FloatArray, y: FloatArray, dist: float) 
     """First time [s] at which the Hermite track through (x, y) (slopes from 5-pt FD) has run
     ``dist`` [m] from its start; None if it never does. Interval lengths by 8-point
     Gauss-Legendre, the point within the interval by bisection on its partial length."""
+    if t.size < 2:
+        return None if dist > 0.0 else float(t[0])
     xy = (x, y)
     slopes = (_fd_derivative(t, x), _fd_derivative(t, y))
     k = np.arange(t.size - 1)
