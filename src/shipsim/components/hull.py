@@ -339,15 +339,17 @@ register(Variant(
 
 # ---- compiled dispatch (called by engine.rhs) ----------------------------------------
 @jit_inline
-def hull_forces(u: float, v: float, r: float, delta: float, P: np.ndarray
+def hull_forces(u: float, v: float, r: float, delta: float, P: np.ndarray, plain: bool
                 ) -> tuple[float, float, float, float, float, float, float]:
     """Hull forces (X_H, Y_H, N_H) of the vessel's hull model, the rudder terms of a Taylor
     expansion (X_R, Y_R, N_R; zero for the other models) and the resistance R_T of a
     resistance table (inside X_H; zero without one). The dispatcher of this family: a new
-    hull variant adds its branch here."""
+    hull variant adds its branch here. ``plain`` (a compile-time constant of the caller,
+    engine.rhs.is_plain): the vessel is known to have the MMG hull without a design-speed
+    reading, and the model-code tests are left out."""
     L = P[Lo.P_L]
     rho = P[Lo.P_RHO]
-    if P[Lo.P_HULL_MODEL] == TAYLOR:
+    if not plain and P[Lo.P_HULL_MODEL] == TAYLOR:
         X, Y, N, X_R, Y_R, N_R = hull_forces_taylor(
             u, v, r, delta, L, rho, P[Lo.P_TAY_UREF],
             P[Lo.P_TAY:Lo.P_TAY + Lo.N_TERMS * Lo.TERM_SIZE].reshape((Lo.N_TERMS, Lo.TERM_SIZE)),
@@ -358,14 +360,14 @@ def hull_forces(u: float, v: float, r: float, delta: float, P: np.ndarray
             if u < 0.0:
                 R_T = -R_T
         return X - R_T, Y, N, X_R, Y_R, N_R, R_T
-    if P[Lo.P_HULL_MODEL] == LARGE_ANGLE:
+    if not plain and P[Lo.P_HULL_MODEL] == LARGE_ANGLE:
         b = Lo.P_LA
         X, Y, N = hull_large_angle(u, v, r, L, P[Lo.P_D], rho,
                                    P[Lo.P_CPOLY:Lo.P_CPOLY + 20].reshape((2, 10)), P[b],
                                    P[b + 1], P[b + 2], P[b + 3] != 0.0)
         X -= P[b + 4] * 0.5 * rho * P[b + 5] * u * abs(u)  # resistance, not blended
         return X, Y, N, 0.0, 0.0, 0.0, 0.0
-    if P[Lo.P_HULL_MODEL] == HARBOUR:
+    if not plain and P[Lo.P_HULL_MODEL] == HARBOUR:
         X, Y, N = hull_forces_harbour(u, v, r, L, P[Lo.P_D], rho, G,
                                       P[Lo.P_HULL:Lo.P_HULL + Lo.N_HULL],
                                       P[Lo.P_LS:Lo.P_LS + Lo.N_LS], P[Lo.P_BLEND:Lo.P_BLEND + 4])
@@ -374,7 +376,7 @@ def hull_forces(u: float, v: float, r: float, delta: float, P: np.ndarray
             g1 = model_one_weight(u, v, L, G, P[b], P[b + 1], P[b + 2], P[b + 3])
             X, Y, N = _design_reading(u, v, r, P, g1, X, Y, N)
         return X, Y, N, 0.0, 0.0, 0.0, 0.0
-    if P[Lo.P_HULL_MODEL] == HARBOUR_CURRENT_FORM:
+    if not plain and P[Lo.P_HULL_MODEL] == HARBOUR_CURRENT_FORM:
         k = int(P[Lo.P_CF_N])
         b = Lo.P_CF
         X, Y, N = hull_forces_harbour_tabulated(
@@ -384,7 +386,7 @@ def hull_forces(u: float, v: float, r: float, delta: float, P: np.ndarray
             P[Lo.P_CF_UB], P[Lo.P_BLEND:Lo.P_BLEND + 4])
         return X, Y, N, 0.0, 0.0, 0.0, 0.0
     X, Y, N = hull_forces_mmg(u, v, r, L, P[Lo.P_D], rho, P[Lo.P_HULL:Lo.P_HULL + Lo.N_HULL])
-    if P[Lo.P_HULL_UREF] > 0.0:
+    if not plain and P[Lo.P_HULL_UREF] > 0.0:
         X, Y, N = _design_reading(u, v, r, P, 1.0, X, Y, N)
     return X, Y, N, 0.0, 0.0, 0.0, 0.0
 

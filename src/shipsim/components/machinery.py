@@ -108,11 +108,12 @@ register(Variant(
 # ---- compiled dispatch (called by engine.rhs) ----------------------------------------
 @jit_inline
 def shaft_rate(n: float, W_f: float, Q: float, ordered_rate: float,
-               P: np.ndarray) -> tuple[float, float]:
+               P: np.ndarray, plain: bool) -> tuple[float, float]:
     """dn/dt [1/s^2] and the engine torque Q_E [N m]: a rate-ordered shaft follows its order
     (``ordered_rate``, the ramp rate); a plant's shaft the shaft equation with the engine's
-    torque at fuel flow W_f [kg/s] against the propeller torque Q [N m]."""
-    if P[Lo.P_SHAFT] != PLANT:
+    torque at fuel flow W_f [kg/s] against the propeller torque Q [N m]. ``plain`` (a
+    compile-time constant, engine.rhs.is_plain): known to be a rate-ordered shaft."""
+    if plain or P[Lo.P_SHAFT] != PLANT:
         return ordered_rate, 0.0
     k_g = P[Lo.P_KG]
     Q_E = gas_turbine_torque(k_g * n, W_f, P[Lo.P_GT_NN], P[Lo.P_GT_WN], P[Lo.P_GT_QN],

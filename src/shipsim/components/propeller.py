@@ -358,34 +358,36 @@ register(Variant(
 # ---- compiled dispatch (called by engine.rhs) ----------------------------------------
 @jit_inline
 def propulsion(u: float, v: float, r: float, n: float, U: float, beta: float, rp: float,
-                P: np.ndarray, side: float
+                P: np.ndarray, side: float, plain: bool
                 ) -> tuple[float, float, float, float, float, float, float]:
     """Propeller of the vessel's characteristic: (T, Q, K_T, J_P, a_P, w_P, t_P). The
     dispatcher of this family: a new propeller variant adds its branch here. ``side``: +1
     the starboard (or single) shaft, -1 the port shaft of twin screws (mirrors an inflow
-    model that is not symmetric)."""
-    if P[Lo.P_PROP_INFLOW] == INFLOW_KOBAYASHI:
+    model that is not symmetric). ``plain`` (a compile-time constant of the caller,
+    engine.rhs.is_plain): the vessel is known to have the MMG K_T(J) propeller with the
+    YY15 wake and a constant thrust deduction, and the model-code tests are left out."""
+    if not plain and P[Lo.P_PROP_INFLOW] == INFLOW_KOBAYASHI:
         vp = v / U if U > 0.0 else 0.0
         u_P = propeller_inflow_eq21(u, side * vp, side * rp, P[Lo.P_WP0], P[Lo.P_XP],
                                     P[Lo.P_KOB:Lo.P_KOB + 6])
         w_P = 1.0 - u_P / u if u > 0.0 else 0.0
-    elif P[Lo.P_WAKE_MODE] == Lo.WAKE_TABLE:
+    elif not plain and P[Lo.P_WAKE_MODE] == Lo.WAKE_TABLE:
         w_P = table_eval(P[Lo.P_TAB_WAKE:Lo.P_TAB_WAKE + Lo.TAB_SIZE], Lo.N_TAB, abs(u))
-    elif P[Lo.P_WAKE_MODE] == Lo.WAKE_SN82:
+    elif not plain and P[Lo.P_WAKE_MODE] == Lo.WAKE_SN82:
         vp = v / U if U > 0.0 else 0.0
         w_P = wake_fraction_sn82(vp, rp, P[Lo.P_WP0], P[Lo.P_XP], P[Lo.P_SNW],
                                  P[Lo.P_SNW + 1], P[Lo.P_SNW + 2])
     else:
         w_P = wake_fraction_yy15(beta - P[Lo.P_XP] * rp, P[Lo.P_WP0], P[Lo.P_C1],
                                  P[Lo.P_C2P], P[Lo.P_C2N])
-    if P[Lo.P_TDED_MODE] == Lo.TDED_TABLE:
+    if not plain and P[Lo.P_TDED_MODE] == Lo.TDED_TABLE:
         t_P = table_eval(P[Lo.P_TAB_TDED:Lo.P_TAB_TDED + Lo.TAB_SIZE], Lo.N_TAB, abs(u))
     else:
         t_P = P[Lo.P_TP]
     model = P[Lo.P_PROP_MODEL]
     D = P[Lo.P_DP]
     rho = P[Lo.P_RHO]
-    if model == MMG:
+    if plain or model == MMG:
         T, K_T, J = propeller_thrust_mmg(u, n, w_P, rho, D, P[Lo.P_K0], P[Lo.P_K1],
                                          P[Lo.P_K2])
         return T, 0.0, K_T, J, 0.0, w_P, t_P

@@ -235,10 +235,12 @@ register(Variant(
 
 # ---- compiled dispatch (called by engine.rhs) ----------------------------------------
 @jit_inline
-def rudder_rate(delta: float, d_ord: float, ddelta: float, P: np.ndarray) -> float:
+def rudder_rate(delta: float, d_ord: float, ddelta: float, P: np.ndarray, plain: bool
+                ) -> float:
     """d(delta)/dt [rad/s]: the ramp rate of a rate-limited gear, or the report's gear
-    K clamp(order - delta, +-E) (Brown & Alvestad 1974, Fig. 1-B), held at the angle limit."""
-    if P[Lo.P_GEAR] != GEAR_LAG:
+    K clamp(order - delta, +-E) (Brown & Alvestad 1974, Fig. 1-B), held at the angle limit.
+    ``plain`` (a compile-time constant, engine.rhs.is_plain): a rate-limited gear."""
+    if plain or P[Lo.P_GEAR] != GEAR_LAG:
         return ddelta
     E = P[Lo.P_GEAR_E]
     rate = P[Lo.P_GEAR_K] * min(max(d_ord - delta, -E), E)
@@ -250,30 +252,31 @@ def rudder_rate(delta: float, d_ord: float, ddelta: float, P: np.ndarray) -> flo
 
 @jit_inline
 def rudder_one(u: float, v: float, r: float, U: float, beta: float, rp: float, n: float,
-                K_T: float, T: float, w_P: float, delta: float, y_R: float, P: np.ndarray
-                ) -> tuple[float, float, float, float, float, float, float]:
+                K_T: float, T: float, w_P: float, delta: float, y_R: float, P: np.ndarray,
+                plain: bool) -> tuple[float, float, float, float, float, float, float]:
     """One MMG rudder behind a propeller turning at n with thrust T: (X_R, Y_R, N_R, u_R,
     v_R, alpha_R, F_N); y_R [m] its lateral offset (the moment of its drag is added). The
     inflow model (MMG, four-quadrant, seed 002 race) and the force model (linear, stall) are
-    the vessel's."""
+    the vessel's; ``plain`` (a compile-time constant of the caller, engine.rhs.is_plain):
+    known to be the MMG inflow and the linear normal force, the code tests left out."""
     L = P[Lo.P_L]
     u_P = (1.0 - w_P) * u
-    if P[Lo.P_RUD_INFLOW] == INFLOW_RACE:
+    if not plain and P[Lo.P_RUD_INFLOW] == INFLOW_RACE:
         u_R, _ = race_inflow(u_P, T, P[Lo.P_RHO], P[Lo.P_DP], P[Lo.P_KRACE], P[Lo.P_APFRAC])
         v_R = rudder_lateral_inflow_four_quadrant(u, v, r, L, P[Lo.P_LR], P[Lo.P_GRP],
                                                   P[Lo.P_GRN])
-    elif P[Lo.P_RUD_INFLOW] == INFLOW_4Q:
+    elif not plain and P[Lo.P_RUD_INFLOW] == INFLOW_4Q:
         u_R = rudder_inflow_four_quadrant(u, u_P, n, K_T, P[Lo.P_DP], P[Lo.P_DP] / P[Lo.P_HR],
                                           P[Lo.P_EPS], P[Lo.P_KAPPA], P[Lo.P_KREV],
                                           P[Lo.P_CPR])
         v_R = rudder_lateral_inflow_four_quadrant(u, v, r, L, P[Lo.P_LR], P[Lo.P_GRP],
                                                   P[Lo.P_GRN])
-    elif P[Lo.P_RUD_INFLOW] == INFLOW_SLIPSTREAM:
+    elif not plain and P[Lo.P_RUD_INFLOW] == INFLOW_SLIPSTREAM:
         u_R = rudder_inflow_slipstream(u, u_P, n, K_T, P[Lo.P_DP], P[Lo.P_DP] / P[Lo.P_HR],
                                        P[Lo.P_EPS], P[Lo.P_KAPPA], P[Lo.P_KREV], P[Lo.P_CPR])
         v_R = rudder_lateral_inflow_four_quadrant(u, v, r, L, P[Lo.P_LR], P[Lo.P_GRP],
                                                   P[Lo.P_GRN])
-    elif P[Lo.P_RUD_INFLOW] == INFLOW_SN82:
+    elif not plain and P[Lo.P_RUD_INFLOW] == INFLOW_SN82:
         u_R = rudder_inflow_sn82(u_P, n, K_T, P[Lo.P_DP], P[Lo.P_EPS], P[Lo.P_KAPPA])
         b = Lo.P_SNR
         v_R = rudder_lateral_inflow_sn82(U, v / U if U > 0.0 else 0.0, rp, P[b], P[b + 1],
@@ -281,7 +284,7 @@ def rudder_one(u: float, v: float, r: float, U: float, beta: float, rp: float, n
     else:
         u_R = rudder_inflow_mmg(u_P, n, K_T, P[Lo.P_DP], P[Lo.P_HR], P[Lo.P_EPS], P[Lo.P_KAPPA])
         v_R = rudder_lateral_inflow_mmg(U, beta, rp, P[Lo.P_LR], P[Lo.P_GRP], P[Lo.P_GRN])
-    if P[Lo.P_RUD_LIFT] == LIFT_STALL:
+    if not plain and P[Lo.P_RUD_LIFT] == LIFT_STALL:
         b = Lo.P_STALL
         _, _, F_N, alpha_R = rudder_forces_stall(u_R, v_R, delta, P[Lo.P_RHO], P[Lo.P_AR],
                                                  P[b], P[b + 1], P[b + 2], P[b + 3], P[b + 4],

@@ -14,7 +14,7 @@ from shipsim.components import machinery as MA
 from shipsim.components import rudder as RU
 from shipsim.engine import layout as Lo
 from shipsim.engine.laws import heading_assist, rudder_feedback, speed_order, update_memory, wrap
-from shipsim.engine.rhs import derivatives
+from shipsim.engine.rhs import derivatives, derivatives_plain, is_plain
 from shipsim.engine.state import (
     I_AZ1,
     I_DELTA,
@@ -65,6 +65,42 @@ def rk4(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray, out:
                                    + work[3, i])
 
 
+@jit
+def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
+               out: np.ndarray, work: np.ndarray) -> None:
+    """:func:`rk4` for a plain vessel (rhs.is_plain), the protocol loop's choice for it: the
+    same stages and sums with :func:`rhs.derivatives_plain`, so bit-identical to rk4 there
+    (the states the plain vessel does not move have zero derivatives in both). A separate
+    function rather than a flag on rk4: the flag must be a compile-time constant at the
+    inlined call of the right-hand side for the compiler to drop the code tests (about
+    -17 % a step on the plain MMG KVLCC2, issue 14)."""
+    tmp = work[4]
+    for j in range(4):
+        a = _RK4_A[j]
+        if j == 0:
+            for i in range(N_STATE):
+                tmp[i] = s[i]
+        else:
+            for i in range(N_STATE):
+                tmp[i] = s[i] + a * h * work[j - 1, i]
+        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+        derivatives_plain(tmp, P, ctrl, work[j])
+    for i in range(N_STATE):
+        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
+                                   + work[3, i])
+
+
+@jit_inline
+def _step(plain: bool, s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
+          out: np.ndarray, work: np.ndarray, aux: np.ndarray) -> None:
+    """One RK4 step: the plain vessel's (chosen once per run, ``plain = is_plain(P)``) or
+    the general :func:`rk4`."""
+    if plain:
+        _rk4_plain(s, t, h, P, ctrl, out, work)
+    else:
+        rk4(s, t, h, P, ctrl, out, work, aux)
+
+
 @jit_inline
 def stop_function(code: int, s: np.ndarray, psi0: float, value: float, sign: float) -> float:
     """g(state) whose sign change from negative to >= 0 ends a step (layout STOP_* codes)."""
@@ -95,7 +131,7 @@ def _ramp_rate(target: float, current: float, rate: float, h: float) -> tuple[fl
 @jit
 def _locate(s: np.ndarray, t: float, h: float, g0: float, g1: float, code: int, psi0: float,
             value: float, sign: float, P: np.ndarray, ctrl: np.ndarray, out: np.ndarray,
-            work: np.ndarray, aux: np.ndarray) -> float:
+            work: np.ndarray, aux: np.ndarray, plain: bool) -> float:
     """Find the step length in (0, h] at which the stop function crosses zero.
 
     Illinois regula falsi on the step length, each trial a fresh RK4 step from ``s`` (so the
@@ -109,7 +145,7 @@ def _locate(s: np.ndarray, t: float, h: float, g0: float, g1: float, code: int, 
     theta = h
     for _ in range(30):
         theta = lo + (hi - lo) * (-glo) / (ghi - glo)
-        rk4(s, t, theta, P, ctrl, out, work, aux)
+        _step(plain, s, t, theta, P, ctrl, out, work, aux)
         g = stop_function(code, out, psi0, value, sign)
         if abs(g) < 1e-11 * (1.0 + abs(value)) or hi - lo < 1e-12 * h:
             break
@@ -222,6 +258,7 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
     for j in range(Lo.N_THR):
         az_ord[j] = s0[I_AZ1 + j]
     psi0 = s0[I_PSI]
+    plain = is_plain(P)  # the plain vessel's RK4 step (bit-identical, faster), chosen once
     dmax = P[Lo.P_DMAX]
     lag = P[Lo.P_GEAR] == RU.GEAR_LAG
     plant = P[Lo.P_SHAFT] == MA.PLANT
@@ -302,7 +339,7 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
             ctrl[Lo.C_DENG2] = dn2
             ctrl[Lo.C_THR1] = orders[3]
             ctrl[Lo.C_THR2] = orders[4]
-            rk4(s, t, h, P, ctrl, s_new, work, aux)
+            _step(plain, s, t, h, P, ctrl, s_new, work, aux)
             if h_d <= h:  # the rudder ramp ends exactly at the end of this step
                 s_new[I_DELTA] = orders[0]
             if h_n <= h:
@@ -325,7 +362,7 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
                 if g1 >= 0.0:
                     if g0 < 0.0:
                         h = _locate(s, t, h, g0, g1, code, psi0, value, sign, P, ctrl, s_new,
-                                    work, aux)
+                                    work, aux, plain)
                         g = stop_function(code, s_new, psi0, value, sign)
                         if _diverged(s_new, P) or g < -1e-6 * (1.0 + abs(value)):
                             _record(k - 1 if k >= cap else k, t + h, s_new, i, orders,

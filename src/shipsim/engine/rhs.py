@@ -96,13 +96,53 @@ def _environment(u: float, v: float, psi: float, t: float, P: np.ndarray
 
 
 @jit_inline
+def is_plain(P: np.ndarray) -> bool:
+    """The vessel is "plain": MMG hull (no design-speed reading), MMG K_T(J) propeller with
+    the YY15 wake and a constant thrust deduction, one MMG rudder with the MMG inflow and the
+    linear normal force behind a single rate-ordered shaft, a rate-limited steering gear, and
+    no reversing or zero-drift side force, thrusters, roll, current or wind. For such a
+    vessel every model-code test of :func:`derivatives` has a known outcome, and
+    :func:`derivatives_plain` (the same code with those tests left out at compile time)
+    gives bit-identical derivatives; the protocol loop chooses it once per run."""
+    return (P[Lo.P_HULL_MODEL] == HU.MMG and not P[Lo.P_HULL_UREF] > 0.0
+            and P[Lo.P_PROP_MODEL] == PR.MMG and P[Lo.P_PROP_INFLOW] != PR.INFLOW_KOBAYASHI
+            and P[Lo.P_WAKE_MODE] == Lo.WAKE_YY15 and P[Lo.P_TDED_MODE] != Lo.TDED_TABLE
+            and P[Lo.P_REV_ON] == 0.0 and P[Lo.P_PROP_SIDE] != PR.SIDE_ABKOWITZ
+            and P[Lo.P_NSHAFT] == 1.0 and P[Lo.P_SHAFT] != MA.PLANT
+            and P[Lo.P_RUD_MODEL] == RU.MMG and P[Lo.P_NRUD] == 1.0
+            and P[Lo.P_RUD_INFLOW] == RU.INFLOW_MMG and P[Lo.P_RUD_LIFT] != RU.LIFT_STALL
+            and P[Lo.P_GEAR] != RU.GEAR_LAG and not P[Lo.P_NTHR] > 0.0
+            and P[Lo.P_ROLL_MODEL] == RO.NONE and P[Lo.P_CUR_V] == 0.0
+            and (P[Lo.P_WIND_ON] == WI.NONE or not P[Lo.P_WIND_V] > 0.0))
+
+
+@jit_inline
 def derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
                 aux: np.ndarray) -> None:
+    """d(state)/dt into ``ds`` and the component forces into ``aux`` (layout of state.py):
+    :func:`_derivatives` for any vessel."""
+    _derivatives(s, P, ctrl, ds, aux, False)
+
+
+@jit_inline
+def derivatives_plain(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray
+                      ) -> None:
+    """d(state)/dt into ``ds`` of a plain vessel (:func:`is_plain`; the forces are not
+    written): :func:`_derivatives` with ``plain`` a compile-time constant, so that the
+    compiler leaves out every branch the plain configuration does not take."""
+    _derivatives(s, P, ctrl, ds, ds[:0], True)
+
+
+@jit_inline
+def _derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
+                 aux: np.ndarray, plain: bool) -> None:
     """d(state)/dt into ``ds`` and the component forces into ``aux`` (layout of state.py).
 
     ``ctrl`` (layout C_*) holds what is fixed over a step: the rudder ramp rate and order, the
     ramp rates of the engine-order state and of a second shaft, the thruster orders [N].
     An empty ``aux`` (the integration loop, which does not read the forces) is not written.
+    ``plain`` True (only for a vessel :func:`is_plain` accepts): the model-code tests are
+    taken as that configuration answers them, the same operations in the same order.
     The components are chosen by the model codes in ``P`` (layout.py); the equations of
     motion are the general form of layout.py (MMG: YY15 eq. 4; Taylor: Abkowitz with the
     rigid-body terms lumped into the coefficients). u, v are velocities through the water;
@@ -118,23 +158,24 @@ def derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
     U = math.sqrt(u * u + v * v)
     beta = math.atan2(-v, u) if U > 0.0 else 0.0
     rp = r * L / U if U > 0.0 else 0.0
-    twin = P[Lo.P_NSHAFT] == 2.0
+    twin = not plain and P[Lo.P_NSHAFT] == 2.0
 
-    T, Q, K_T, J, a_P, w_P, t_P = PR.propulsion(u, v, r, n, U, beta, rp, P, 1.0)
+    T, Q, K_T, J, a_P, w_P, t_P = PR.propulsion(u, v, r, n, U, beta, rp, P, 1.0, plain)
     T2 = 0.0
     K_T2 = 0.0
     w2 = w_P
     X_P = (1.0 - t_P) * T
     N_P = 0.0
     Y_P = 0.0
-    if P[Lo.P_REV_ON] != 0.0:
+    if not plain and P[Lo.P_REV_ON] != 0.0:
         Y_P, N_P = PR.reversing(u, n, P[Lo.P_HAND], P)
-    if P[Lo.P_PROP_SIDE] == PR.SIDE_ABKOWITZ:
+    if not plain and P[Lo.P_PROP_SIDE] == PR.SIDE_ABKOWITZ:
         Ys, Ns = PR.side_force((1.0 - w_P) * u, n, T, P[Lo.P_HAND], P)
         Y_P += Ys
         N_P += Ns
     if twin:
-        T2, Q2, K_T2, J2, a2, w2, t2 = PR.propulsion(u, v, r, s[I_N2], U, beta, rp, P, -1.0)
+        T2, Q2, K_T2, J2, a2, w2, t2 = PR.propulsion(u, v, r, s[I_N2], U, beta, rp, P, -1.0,
+                                                    plain)
         X_P += (1.0 - t_P) * T2
         N_P -= (1.0 - t_P) * P[Lo.P_YP] * (T - T2)  # starboard shaft at +y_P
         if P[Lo.P_REV_ON] != 0.0:
@@ -146,32 +187,32 @@ def derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
             Y_P += Ys
             N_P += Ns
 
-    X_H, Y_H, N_H, X_R, Y_R, N_R, R_T = HU.hull_forces(u, v, r, delta, P)
+    X_H, Y_H, N_H, X_R, Y_R, N_R, R_T = HU.hull_forces(u, v, r, delta, P, plain)
     u_R = 0.0
     v_R = 0.0
     alpha_R = 0.0
     F_N = 0.0
-    if P[Lo.P_RUD_MODEL] == RU.MMG:
-        if P[Lo.P_NRUD] == 2.0:
+    if plain or P[Lo.P_RUD_MODEL] == RU.MMG:
+        if not plain and P[Lo.P_NRUD] == 2.0:
             yR = P[Lo.P_YR]
             X1, Y1, N1, u_R, v_R, alpha_R, F_N = RU.rudder_one(u, v, r, U, beta, rp, n, K_T, T,
-                                                             w_P, delta, yR, P)
+                                                             w_P, delta, yR, P, plain)
             X2, Y2, N2, u2, v2, al2, F2 = RU.rudder_one(u, v, r, U, beta, rp, s[I_N2], K_T2,
-                                                      T2, w2, delta, -yR, P)
+                                                      T2, w2, delta, -yR, P, plain)
             X_R, Y_R, N_R = X1 + X2, Y1 + Y2, N1 + N2
             F_N += F2
         else:
             X_R, Y_R, N_R, u_R, v_R, alpha_R, F_N = RU.rudder_one(u, v, r, U, beta, rp, n, K_T,
-                                                                T, w_P, delta, 0.0, P)
+                                                                T, w_P, delta, 0.0, P, plain)
 
-    plant = P[Lo.P_SHAFT] == MA.PLANT
-    ds[I_N], Q_E = MA.shaft_rate(n, s[I_WF], Q, ctrl[Lo.C_DENG], P)
+    plant = not plain and P[Lo.P_SHAFT] == MA.PLANT
+    ds[I_N], Q_E = MA.shaft_rate(n, s[I_WF], Q, ctrl[Lo.C_DENG], P, plain)
     ds[I_WF] = ctrl[Lo.C_DENG] if plant else 0.0
     ds[I_N2] = ctrl[Lo.C_DENG2] if twin else 0.0
     X_S = 0.0
     Y_S = 0.0
     N_S = 0.0
-    if P[Lo.P_NTHR] > 0.0:
+    if not plain and P[Lo.P_NTHR] > 0.0:
         X_S, Y_S, N_S = TH.thruster_loads(s[I_U], s[I_TS1:I_TS1 + Lo.N_THR],
                                           ctrl[Lo.C_THR1:Lo.C_THR1 + Lo.N_THR],
                                           ds[I_TS1:I_TS1 + Lo.N_THR],
@@ -186,11 +227,11 @@ def derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
     X_W = 0.0
     Y_W = 0.0
     N_W = 0.0
-    if P[Lo.P_CUR_V] != 0.0 or P[Lo.P_WIND_ON] != WI.NONE:
+    if not plain and (P[Lo.P_CUR_V] != 0.0 or P[Lo.P_WIND_ON] != WI.NONE):
         uc, vc, X_W, Y_W, N_W = _environment(u, v, psi, ctrl[Lo.C_TIME], P)
 
-    roll = P[Lo.P_ROLL_MODEL] != RO.NONE
-    record = aux.shape[0] > 0
+    roll = not plain and P[Lo.P_ROLL_MODEL] != RO.NONE
+    record = not plain and aux.shape[0] > 0
     K = 0.0
     if roll:  # 4-DOF: heel-induced hull forces and the roll moments (components.roll)
         X_f, Y_f, N_f, K_H, K_R, K_E, K_GM = RO.roll_loads(u, v, r, s[I_P], s[I_PHI], Y_H, Y_R,
@@ -244,7 +285,7 @@ def derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
         ds[I_X] = (u + uc) * cp - (v + vc) * sp
         ds[I_Y] = (u + uc) * sp + (v + vc) * cp
         ds[I_PSI] = r
-    ds[I_DELTA] = RU.rudder_rate(delta, ctrl[Lo.C_DORD], ctrl[Lo.C_DDELTA], P)
+    ds[I_DELTA] = RU.rudder_rate(delta, ctrl[Lo.C_DORD], ctrl[Lo.C_DDELTA], P, plain)
     if not record:
         return
     aux[_A_X_H] = X_H
