@@ -91,17 +91,6 @@ def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarra
 
 
 @jit_inline
-def _step(plain: bool, s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
-          out: np.ndarray, work: np.ndarray, aux: np.ndarray) -> None:
-    """One RK4 step: the plain vessel's (chosen once per run, ``plain = is_plain(P)``) or
-    the general :func:`rk4`."""
-    if plain:
-        _rk4_plain(s, t, h, P, ctrl, out, work)
-    else:
-        rk4(s, t, h, P, ctrl, out, work, aux)
-
-
-@jit_inline
 def stop_function(code: int, s: np.ndarray, psi0: float, value: float, sign: float) -> float:
     """g(state) whose sign change from negative to >= 0 ends a step (layout STOP_* codes)."""
     if code == Lo.STOP_HEADING:
@@ -145,7 +134,10 @@ def _locate(s: np.ndarray, t: float, h: float, g0: float, g1: float, code: int, 
     theta = h
     for _ in range(30):
         theta = lo + (hi - lo) * (-glo) / (ghi - glo)
-        _step(plain, s, t, theta, P, ctrl, out, work, aux)
+        if plain:  # the step the loop takes (run_protocol)
+            _rk4_plain(s, t, theta, P, ctrl, out, work)
+        else:
+            rk4(s, t, theta, P, ctrl, out, work, aux)
         g = stop_function(code, out, psi0, value, sign)
         if abs(g) < 1e-11 * (1.0 + abs(value)) or hi - lo < 1e-12 * h:
             break
@@ -243,7 +235,25 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
     condition, 2 if on its time limit, 0 if not reached. The heading reference psi_0 is the
     heading at the start. Returns (status, number of records); status ST_DIVERGED leaves the
     offending state as the last record; ST_BUFFER_FULL asks the caller for larger buffers.
+
+    The loop is compiled twice, chosen once here: for a plain vessel (rhs.is_plain) with
+    ``plain`` a constant, so that the compiler leaves out the tests and loops of what such
+    a vessel lacks (thrusters, a second shaft, a plant, a lag gear) and calls the plain
+    RK4 step; otherwise the general loop. Both give bit-identical results on a plain vessel.
     """
+    if is_plain(P):
+        return _protocol_loop(s0, t0, P, h0, steps_i, steps_f, t_out, s_out, step_out,
+                              ord_out, step_end, step_flag, True)
+    return _protocol_loop(s0, t0, P, h0, steps_i, steps_f, t_out, s_out, step_out, ord_out,
+                          step_end, step_flag, False)
+
+
+@jit_inline
+def _protocol_loop(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: np.ndarray,
+                   steps_f: np.ndarray, t_out: np.ndarray, s_out: np.ndarray,
+                   step_out: np.ndarray, ord_out: np.ndarray, step_end: np.ndarray,
+                   step_flag: np.ndarray, plain: bool) -> tuple[int, int]:
+    """:func:`run_protocol`'s loop; ``plain`` a compile-time constant (rhs.is_plain(P))."""
     cap = t_out.shape[0]
     s = s0.copy()
     s_new = np.empty(N_STATE)
@@ -258,10 +268,11 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
     for j in range(Lo.N_THR):
         az_ord[j] = s0[I_AZ1 + j]
     psi0 = s0[I_PSI]
-    plain = is_plain(P)  # the plain vessel's RK4 step (bit-identical, faster), chosen once
     dmax = P[Lo.P_DMAX]
-    lag = P[Lo.P_GEAR] == RU.GEAR_LAG
-    plant = P[Lo.P_SHAFT] == MA.PLANT
+    lag = not plain and P[Lo.P_GEAR] == RU.GEAR_LAG
+    plant = not plain and P[Lo.P_SHAFT] == MA.PLANT
+    twin = not plain and P[Lo.P_NSHAFT] == 2.0
+    n_thr = 0 if plain else int(P[Lo.P_NTHR])
     ie = I_WF if plant else I_N  # the state the engine order drives
     e_max = P[Lo.P_WFMAX] if plant else P[Lo.P_NMAX]
     e_min = 0.0 if plant else -P[Lo.P_NAST]
@@ -289,7 +300,7 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
         elif law2 == Lo.LAW_FIXED:
             orders[2] = min(max(fpar[Lo.S_ENG2_P0], -P[Lo.P_NAST]), P[Lo.P_NMAX])
         tlaw = steps_i[i, Lo.S_THR_LAW]
-        for j in range(int(P[Lo.P_NTHR])):  # azimuth orders (bit j: thruster j ordered)
+        for j in range(n_thr):  # azimuth orders (bit j: thruster j ordered)
             if (steps_i[i, Lo.S_THR_AZ_MASK] >> j) & 1:  # steering from the mounted angle
                 az_ord[j] = fpar[Lo.S_THR_AZ1 + j] - P[Lo.P_THR + j * Lo.THR_SIZE + Lo.TH_ANGLE]
         elaw = steps_i[i, Lo.S_ENGINE_LAW]
@@ -307,13 +318,14 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
                 orders[0], hold_r = rudder_feedback(rlaw, fpar, s, mem, dmax)
             else:
                 orders[0] = _rudder_order(rlaw, fpar, s, orders[0], integ, dmax, P[Lo.P_L])
-            if tlaw == Lo.THR_HEADING_ASSIST and P[Lo.P_NTHR] > 0.0:
+            if tlaw == Lo.THR_HEADING_ASSIST and n_thr > 0:
                 orders[3] = heading_assist(rlaw, fpar, s, mem) * P[Lo.P_THR + Lo.TH_TMAX]
             if elaw == Lo.LAW_SPEED_PI and not plant:
                 orders[1], hold_e = speed_order(fpar, s, mem, e_min, e_max)
-                if P[Lo.P_NSHAFT] == 2.0 and law2 == Lo.ENG2_SAME:
+                if twin and law2 == Lo.ENG2_SAME:
                     orders[2] = orders[1]
-            _thruster_orders(tlaw, fpar, s, psi0, P, orders)
+            if n_thr > 0:  # (no thruster: the orders are not written)
+                _thruster_orders(tlaw, fpar, s, psi0, P, orders)
             if k == 1:  # the first orders apply from the start: record them there
                 for j in range(Lo.N_ORD):
                     ord_out[0, j] = orders[j]
@@ -323,12 +335,12 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
             else:
                 dd, h_d = _ramp_rate(orders[0], s[I_DELTA], P[Lo.P_DRATE], h)
             dn, h_n = _ramp_rate(orders[1], s[ie], e_rate, h)
-            if P[Lo.P_NSHAFT] == 2.0:
+            if twin:
                 dn2, h_n2 = _ramp_rate(orders[2], s[I_N2], P[Lo.P_NRATE], h)
             else:
                 dn2, h_n2 = 0.0, math.inf
             h = min(h, h_d, h_n, h_n2)
-            for j in range(int(P[Lo.P_NTHR])):  # steerable azimuths, ramped exactly
+            for j in range(n_thr):  # steerable azimuths, ramped exactly
                 daz[j], h_az[j] = _ramp_rate(az_ord[j], s[I_AZ1 + j],
                                              P[Lo.P_THR + j * Lo.THR_SIZE + Lo.TH_SLEW], h)
                 h = min(h, h_az[j])
@@ -339,14 +351,17 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
             ctrl[Lo.C_DENG2] = dn2
             ctrl[Lo.C_THR1] = orders[3]
             ctrl[Lo.C_THR2] = orders[4]
-            _step(plain, s, t, h, P, ctrl, s_new, work, aux)
+            if plain:
+                _rk4_plain(s, t, h, P, ctrl, s_new, work)
+            else:
+                rk4(s, t, h, P, ctrl, s_new, work, aux)
             if h_d <= h:  # the rudder ramp ends exactly at the end of this step
                 s_new[I_DELTA] = orders[0]
             if h_n <= h:
                 s_new[ie] = orders[1]
             if h_n2 <= h:
                 s_new[I_N2] = orders[2]
-            for j in range(int(P[Lo.P_NTHR])):
+            for j in range(n_thr):
                 if h_az[j] <= h:
                     s_new[I_AZ1 + j] = az_ord[j]
             if _diverged(s_new, P):  # before any event search: a blow-up is never an event
