@@ -236,6 +236,102 @@ def _hand_run(p: np.ndarray, s0: np.ndarray, n: float, ordered: float, dt: float
     return i + 1
 
 
+def _hand2_consts(params: dict) -> tuple[float, ...]:
+    """The second hand kernel's constants, pre-combined (plain_mmg names): hull force scales,
+    thrust scale, the inverse of the sway-yaw mass matrix, rudder scales."""
+    g = pm.derived(params)
+    L, d, rho, D = params["L_pp"], params["d"], params["rho"], params["D_P"]
+    m, xG = g["m"], params["x_G"]
+    a11, a12, a22 = m + g["m_y"], xG * m, g["I_zG"] + xG * xG * m + g["J_z"]
+    det = a11 * a22 - a12 * a12
+    k = params
+    return (0.5 * rho * L * d, L, -k["R_0"], k["X_vv"], k["X_vr"], k["X_rr"], k["X_vvvv"],
+            k["Y_v"], k["Y_r"], k["Y_vvv"], k["Y_vvr"], k["Y_vrr"], k["Y_rrr"],
+            k["N_v"], k["N_r"], k["N_vvv"], k["N_vvr"], k["N_vrr"], k["N_rrr"],
+            k["x_P_prime"], 1.0 - k["w_P0"], k["C_1"], k["C_2_pos"] - 1.0, k["C_2_neg"] - 1.0,
+            D, k["k_0"], k["k_1"], k["k_2"], rho * D ** 4, 1.0 - k["t_P"],
+            k["epsilon"], k["kappa"], g["eta"], k["l_R_prime"], k["gamma_R_pos"],
+            k["gamma_R_neg"], 0.5 * rho * k["A_R"] * k["f_alpha"], -(1.0 - k["t_R"]),
+            -(1.0 + k["a_H"]), -(g["x_R"] + k["a_H"] * g["x_H"]),
+            m + g["m_y"], xG * m, 1.0 / (m + g["m_x"]), m + g["m_x"],
+            a22 / det, -a12 / det, a11 / det)
+
+
+@numba.njit(cache=True, fastmath=False, inline="always")
+def _hand2_f(c: tuple, u: float, v: float, r: float, psi: float, delta: float, n: float
+             ) -> tuple[float, float, float, float, float, float]:
+    """YY15 MMG derivatives of (u, v_m, r, x, y, psi), written again from plain_mmg's equations
+    on scalars and a tuple of pre-combined constants (no arrays): the second hand kernel."""
+    U2 = u * u + v * v
+    U = math.sqrt(U2)
+    beta = math.atan2(-v, u)
+    vp = v / U
+    rp = r * c[1] / U
+    vv, rr = vp * vp, rp * rp
+    q = c[0] * U2
+    XH = q * (c[2] + c[3] * vv + c[4] * vp * rp + c[5] * rr + c[6] * vv * vv)
+    YH = q * (c[7] * vp + c[8] * rp + c[9] * vv * vp + c[10] * vv * rp + c[11] * vp * rr
+              + c[12] * rr * rp)
+    NH = q * c[1] * (c[13] * vp + c[14] * rp + c[15] * vv * vp + c[16] * vv * rp
+                     + c[17] * vp * rr + c[18] * rr * rp)
+    bP = beta - c[19] * rp
+    omw = c[20] * (1.0 + (1.0 - math.exp(-c[21] * abs(bP))) * (c[22] if bP > 0.0 else c[23]))
+    uP = omw * u
+    J = uP / (n * c[24])
+    KT = c[25] + (c[26] + c[27] * J) * J
+    T = c[28] * n * n * KT
+    race = 1.0 + c[31] * (math.sqrt(1.0 + 8.0 * KT / (math.pi * J * J)) - 1.0)
+    uR = c[30] * uP * math.sqrt(c[32] * race * race + 1.0 - c[32])
+    bR = beta - c[33] * rp
+    vR = U * (c[35] if bR < 0.0 else c[34]) * bR
+    FN = c[36] * (uR * uR + vR * vR) * math.sin(delta - math.atan2(vR, uR))
+    sd, cd = math.sin(delta), math.cos(delta)
+    X = XH + c[29] * T + c[37] * FN * sd
+    Y = YH + c[38] * FN * cd
+    N = NH + c[39] * FN * cd
+    b1 = Y - c[43] * u * r
+    b2 = N - c[41] * u * r
+    cp, sp = math.cos(psi), math.sin(psi)
+    return ((X + c[40] * v * r + c[41] * r * r) * c[42], c[44] * b1 + c[45] * b2,
+            c[45] * b1 + c[46] * b2, u * cp - v * sp, u * sp + v * cp, r)
+
+
+@numba.njit(cache=True, fastmath=False)
+def _hand2_run(c: tuple, u0: float, n: float, ordered: float, rate: float, dt: float,
+               t_end: float, out: np.ndarray) -> int:
+    """Fixed-step RK4 of the turn on a tuple state (rudder ramp min(ordered, rate t) at the
+    stage times), every step recorded in ``out`` (k, 7); returns the number of samples."""
+    s = (u0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    t = 0.0
+    i = 0
+    out[0, 0] = t
+    for j in range(6):
+        out[0, j + 1] = s[j]
+    while t < t_end - 1e-9:
+        h = min(dt, t_end - t)
+        d0 = min(ordered, rate * t)
+        dm = min(ordered, rate * (t + 0.5 * h))
+        k1 = _hand2_f(c, s[0], s[1], s[2], s[5], d0, n)
+        k2 = _hand2_f(c, s[0] + 0.5 * h * k1[0], s[1] + 0.5 * h * k1[1],
+                      s[2] + 0.5 * h * k1[2], s[5] + 0.5 * h * k1[5], dm, n)
+        k3 = _hand2_f(c, s[0] + 0.5 * h * k2[0], s[1] + 0.5 * h * k2[1],
+                      s[2] + 0.5 * h * k2[2], s[5] + 0.5 * h * k2[5], dm, n)
+        k4 = _hand2_f(c, s[0] + h * k3[0], s[1] + h * k3[1], s[2] + h * k3[2],
+                      s[5] + h * k3[5], min(ordered, rate * (t + h)), n)
+        s = (s[0] + h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+             s[1] + h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+             s[2] + h / 6.0 * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2]),
+             s[3] + h / 6.0 * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3]),
+             s[4] + h / 6.0 * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]),
+             s[5] + h / 6.0 * (k1[5] + 2.0 * k2[5] + 2.0 * k3[5] + k4[5]))
+        t += h
+        i += 1
+        out[i, 0] = t
+        for j in range(6):
+            out[i, j + 1] = s[j]
+    return i + 1
+
+
 def _indices_from_samples(t: np.ndarray, x: np.ndarray, y: np.ndarray, psi: np.ndarray,
                           L: float) -> tuple[float, float]:
     """Advance and tactical diameter over L from samples (linear interpolation in psi)."""
@@ -272,12 +368,24 @@ def bench_per_step(params: dict, repeat: int) -> dict[str, Any]:
     hbest, _, k = timed(hand, repeat)
     adv, td = _indices_from_samples(buf[:k, 0], buf[:k, 4], buf[:k, 5], buf[:k, 6],
                                     params["L_pp"])
+    c2 = _hand2_consts(params)
+    buf2 = np.empty_like(buf)
+
+    def hand2() -> int:
+        return int(_hand2_run(c2, params["U_0"], sim.approach_rate, ordered, params["max_rate"],
+                              dt, T_END, buf2))
+
+    h2best, _, k2 = timed(hand2, repeat)
+    adv2, td2 = _indices_from_samples(buf2[:k2, 0], buf2[:k2, 4], buf2[:k2, 5], buf2[:k2, 6],
+                                      params["L_pp"])
     return {"per_step_us": 1e3 * best / n_steps, "mmg_engine_ms": best, "n_steps_mmg": n_steps,
             "dt_mmg_s": dt, "hand_kernel_ms": hbest,
             "hand_kernel_per_step_us": 1e3 * hbest / (k - 1), "n_steps_hand": k - 1,
             "advance_L_mmg": m.get("advance_L"),
             "tactical_diameter_L_mmg": m.get("tactical_diameter_L"),
-            "advance_L_hand": adv, "tactical_diameter_L_hand": td}
+            "advance_L_hand": adv, "tactical_diameter_L_hand": td,
+            "hand_kernel2_ms": h2best, "hand_kernel2_per_step_us": 1e3 * h2best / (k2 - 1),
+            "advance_L_hand2": adv2, "tactical_diameter_L_hand2": td2}
 
 
 def bench_api_by_name(repeat: int) -> dict[str, Any]:
