@@ -19,7 +19,7 @@ import numpy as np
 from shipsim import __version__, grounding, units
 from shipsim.components import depth as shallow_water
 from shipsim.engine import layout as Lo
-from shipsim.engine.core import BoundModel, RawRun, bind, integrate
+from shipsim.engine.core import BoundModel, RawRun, bind, check_run, integrate
 from shipsim.engine.state import AUX_FIELDS, I_N, I_U, I_WF
 from shipsim.environment import CALM, Environment
 from shipsim.errors import CapabilityError, InputError, StepWarning
@@ -205,10 +205,18 @@ class Simulation:
                                    fuel0=self.approach_fuel,
                                    thrusters=tuple(name for name, _ in m.vessel.thrusters))
 
+    @cached_property
+    def _capacity(self) -> int:
+        """The packed protocol and step checked once (engine.core.check_run): the record
+        buffer's starting length."""
+        si, sf = self._protocol
+        return check_run(self.model, si, sf, self.dt)
+
     def run_raw(self) -> RawRun:
         """Run the compiled engine only; plain arrays, no labels (for speed-critical loops)."""
         si, sf = self._protocol
-        return integrate(self.model, self.approach_state, si, sf, dt=self.dt)
+        return integrate(self.model, self.approach_state, si, sf, dt=self.dt,
+                         capacity=self._capacity)
 
     def run(self) -> Result:
         """Run and return the labelled, immutable :class:`Result`."""

@@ -411,17 +411,26 @@ def _check_protocol_shape(steps_i: np.ndarray, steps_f: np.ndarray) -> None:
                          "(build them with Manoeuvre.pack)")
 
 
-def integrate(model: BoundModel, s0: np.ndarray, steps_i: np.ndarray, steps_f: np.ndarray, *,
-              dt: float, t0: float = 0.0) -> RawRun:
-    """Run a packed protocol from state ``s0`` at time ``t0`` [s] with RK4 step ``dt`` [s]."""
+def check_run(model: BoundModel, steps_i: np.ndarray, steps_f: np.ndarray, dt: float) -> int:
+    """Check a packed protocol and step ``dt`` [s] for :func:`integrate`; returns the
+    record-buffer length to start with (:class:`~shipsim.errors.RunTooLarge` beyond the cap
+    of :func:`max_record_bytes`)."""
     if not dt > 0.0 or not math.isfinite(dt):
         raise ValueError(f"dt = {dt!r}: the step must be a positive number of seconds")
     if not np.isfinite(steps_f).all():
         raise ValueError("protocol: non-finite step parameters (check orders and durations)")
     _check_protocol_shape(steps_i, steps_f)
-    limit = max_record_bytes()
-    cap = _check_size(model.vessel.name, steps_i, steps_f, dt, limit=limit)
-    cap_max = max(limit // SAMPLE_BYTES, 64)
+    return _check_size(model.vessel.name, steps_i, steps_f, dt)
+
+
+def integrate(model: BoundModel, s0: np.ndarray, steps_i: np.ndarray, steps_f: np.ndarray, *,
+              dt: float, t0: float = 0.0, capacity: int | None = None) -> RawRun:
+    """Run a packed protocol from state ``s0`` at time ``t0`` [s] with RK4 step ``dt`` [s].
+
+    ``capacity``: what :func:`check_run` returned for these arrays and step (a caller that
+    runs the same protocol again, like ``Simulation.run_raw``, checks it once); None checks
+    them here."""
+    cap = check_run(model, steps_i, steps_f, dt) if capacity is None else capacity
     s0 = np.ascontiguousarray(s0, dtype=np.float64)
     n_steps = steps_i.shape[0]
     while True:
@@ -435,6 +444,7 @@ def integrate(model: BoundModel, s0: np.ndarray, steps_i: np.ndarray, steps_f: n
                                          step_out, ord_out, step_end, step_flag)
         if status != Lo.ST_BUFFER_FULL:
             break
+        cap_max = max(max_record_bytes() // SAMPLE_BYTES, 64)
         if cap >= cap_max:
             raise _too_large(model.vessel.name, cap, dt)
         cap = min(2 * cap, cap_max)

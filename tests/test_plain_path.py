@@ -1,0 +1,96 @@
+"""The plain-vessel fast path of the engine (engine.rhs.is_plain, derivatives_plain and the
+kernel's _rk4_plain; issue 14 item 5) gives bit-identical results to the general path, and is
+chosen only for vessels whose every model-code test it leaves out has the plain answer.
+
+Expected values: the general path itself (the fast path is the same code with the code tests
+decided at compile time, so equality is exact, not within a tolerance)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import shipsim
+from shipsim.engine import kernel as K
+from shipsim.engine import layout as Lo
+from shipsim.engine.rhs import derivatives, derivatives_plain, is_plain
+from shipsim.engine.state import I_DELTA, I_N, N_STATE
+from shipsim.environment import Environment
+
+PLAIN = Path(__file__).parent / "data" / "kvlcc2-mmg.toml"
+
+
+@pytest.fixture(scope="module")
+def plain_run() -> tuple[shipsim.Simulation, np.ndarray]:
+    """The plain MMG KVLCC2's 35 deg turn and 20/20 zig-zag: states along both."""
+    vessel = shipsim.load_vessel(PLAIN)
+    turn = shipsim.Simulation(vessel, shipsim.turning_circle(rudder=math.radians(35.0),
+                                                             duration=600.0))
+    zz = shipsim.Simulation(vessel, shipsim.zigzag(rudder=math.radians(20.0),
+                                                   heading=math.radians(20.0)))
+    states = np.concatenate([turn.run_raw().states, zz.run_raw().states])
+    return turn, states
+
+
+def _controls(P: np.ndarray, s: np.ndarray) -> list[np.ndarray]:
+    """Step controls the protocol loop sets: rudder at rest, ramping either way (order 35
+    deg to either side), the propeller rate ramping up and down."""
+    out = []
+    for dd, order, dn in ((0.0, s[I_DELTA], 0.0), (P[Lo.P_DRATE], 0.6, 0.0),
+                          (-P[Lo.P_DRATE], -0.6, 0.01), (0.0, s[I_DELTA], -0.02)):
+        c = np.zeros(Lo.N_CTRL)
+        c[Lo.C_DDELTA], c[Lo.C_DORD], c[Lo.C_DENG] = dd, order, dn
+        out.append(c)
+    return out
+
+
+def test_the_plain_fixture_takes_the_fast_path(plain_run: tuple) -> None:
+    sim, _ = plain_run
+    assert is_plain(sim.model.P)
+
+
+def test_fast_rhs_equals_the_general_one(plain_run: tuple) -> None:
+    """derivatives_plain == derivatives, bit for bit, at every state of both runs."""
+    sim, states = plain_run
+    P = sim.model.P
+    ds_g = np.empty(N_STATE)
+    ds_p = np.empty(N_STATE)
+    for s in states:
+        for c in _controls(P, s):
+            derivatives(s, P, c, ds_g, np.empty(0))
+            derivatives_plain(s, P, c, ds_p)
+            assert np.array_equal(ds_g, ds_p)
+
+
+def test_fast_step_equals_the_general_step(plain_run: tuple) -> None:
+    """_rk4_plain == rk4, bit for bit, from every state of both runs (steps of 0.3 s, the
+    default step and 20 s), so the fast path's runs equal the general path's."""
+    sim, states = plain_run
+    P = sim.model.P
+    work = np.empty((5, N_STATE))
+    out_g = np.empty(N_STATE)
+    out_p = np.empty(N_STATE)
+    for s in states[::3]:
+        for c in _controls(P, s):
+            for h in (0.3, sim.dt, 20.0):
+                K.rk4(s, 10.0, h, P, c.copy(), out_g, work, np.empty(0))
+                K._rk4_plain(s, 10.0, h, P, c.copy(), out_p, work)
+                assert np.array_equal(out_g, out_p)
+    assert np.all(states[:, I_N] > 0.0)  # the runs had a turning propeller throughout
+
+
+@pytest.mark.parametrize("name", ["kvlcc2", "kvlcc2-model", "kcs", "esso-osaka", "destroyer",
+                                  "mariner", "research-vessel", "son-nomoto-container"])
+def test_vessels_with_more_take_the_general_path(name: str) -> None:
+    """Every built-in vessel has something the plain path leaves out (harbour or Taylor hull,
+    four-quadrant propeller or reversing force, twin screws, thrusters, roll, a plant)."""
+    assert not is_plain(shipsim.bind(shipsim.load_vessel(name)).P)
+
+
+def test_a_current_takes_the_general_path() -> None:
+    vessel = shipsim.load_vessel(PLAIN)
+    assert is_plain(shipsim.bind(vessel).P)
+    assert not is_plain(shipsim.bind(vessel, Environment(current_speed=0.5)).P)
