@@ -30,6 +30,13 @@ each figure):
   ``hand_kernel_per_step_us``: a hand-written numba RK4 of the same plain MMG model (parameters
   in an array, written below, :func:`_hand_run`) with the same step; its turning indices are
   reported (``*_hand``) beside the engine's on the fixture (``*_mmg``).
+  ``hand_kernel2_per_step_us``: a second, independent hand kernel (:func:`_hand2_run`),
+  written again from plain_mmg's equations on a tuple state with pre-combined constants
+  (the inverse mass matrix, force scales), the faster of the two; indices ``*_hand2``.
+  The fixture takes the engine's plain-vessel path (engine.rhs.is_plain). Measured on the
+  shared 2-core machine at load 5-6, five runs of ``--json --repeat 7`` (three
+  ``--clock cpu``, two wall): per_step_us / hand_kernel_per_step_us 1.06-1.16 (target
+  <= 1.25; 1.43 before the plain path), per_step_us / hand_kernel2_per_step_us 1.23-1.39.
 - ``destroyer_ms``: the built-in destroyer, 35 deg turn from 25 kn at default settings
   (``Simulation.run_raw``), and ``destroyer_dt_s``, its default step.
 """
@@ -481,7 +488,9 @@ def print_table(r: dict[str, Any]) -> None:
         print(f"simulate('kvlcc2') + metrics(): {r['api_by_name_ms']:.2f} ms "
               f"({r['api_by_name_ratio']:.2f} x shipsim_ms)")
         print(f"per RK4 step (plain MMG KVLCC2): engine {r['per_step_us']:.3f} us, hand kernel "
-              f"{r['hand_kernel_per_step_us']:.3f} us ({r['per_step_ratio']:.2f} x); indices "
+              f"{r['hand_kernel_per_step_us']:.3f} us ({r['per_step_ratio']:.2f} x), tuple hand "
+              f"kernel {r['hand_kernel2_per_step_us']:.3f} us ({r['per_step_ratio_hand2']:.2f} x); "
+              "indices "
               f"engine {r['advance_L_mmg']:.4f}/{r['tactical_diameter_L_mmg']:.4f}, hand "
               f"{r['advance_L_hand']:.4f}/{r['tactical_diameter_L_hand']:.4f}")
         print(f"destroyer {DESTROYER_SPEED_KN:g} kn turn: {r['destroyer_ms']:.2f} ms "
@@ -524,9 +533,12 @@ def main(argv: list[str] | None = None) -> int:
             "api_by_name_ms": "built-in kvlcc2", "per_step_us": "tests/data/kvlcc2-mmg.toml "
             "(plain MMG KVLCC2)", "hand_kernel_per_step_us": "plain MMG KVLCC2 (plain_mmg "
             "parameters, hand-written numba RK4 in this script)",
+            "hand_kernel2_per_step_us": "plain MMG KVLCC2 (plain_mmg parameters, second "
+            "hand-written numba RK4 on a tuple state in this script)",
             "destroyer_ms": f"built-in destroyer, {DESTROYER_SPEED_KN:g} kn"}
         r["api_by_name_ratio"] = ratio(r["api_by_name_ms"], r["shipsim_ms"])
         r["per_step_ratio"] = ratio(r["per_step_us"], r["hand_kernel_per_step_us"])
+        r["per_step_ratio_hand2"] = ratio(r["per_step_us"], r["hand_kernel2_per_step_us"])
         r["destroyer_ratio"] = ratio(r["destroyer_ms"], r["shipsim_ms"])
     r.update(bench_solve_ivp(params, args.repeat))
     r.update(bench_peer(params, args.repeat))
