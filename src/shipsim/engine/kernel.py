@@ -65,31 +65,6 @@ def rk4(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray, out:
                                    + work[3, i])
 
 
-@jit
-def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
-               out: np.ndarray, work: np.ndarray) -> None:
-    """:func:`rk4` for a plain vessel (rhs.is_plain), the protocol loop's choice for it: the
-    same stages and sums with :func:`rhs.derivatives_plain`, so bit-identical to rk4 there
-    (the states the plain vessel does not move have zero derivatives in both). A separate
-    function rather than a flag on rk4: the flag must be a compile-time constant at the
-    inlined call of the right-hand side for the compiler to drop the code tests (about
-    -17 % a step on the plain MMG KVLCC2, issue 14)."""
-    tmp = work[4]
-    for j in range(4):
-        a = _RK4_A[j]
-        if j == 0:
-            for i in range(N_STATE):
-                tmp[i] = s[i]
-        else:
-            for i in range(N_STATE):
-                tmp[i] = s[i] + a * h * work[j - 1, i]
-        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
-        derivatives_plain(tmp, P, ctrl, work[j])
-    for i in range(N_STATE):
-        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
-                                   + work[3, i])
-
-
 @jit_inline
 def stop_function(code: int, s: np.ndarray, psi0: float, value: float, sign: float) -> float:
     """g(state) whose sign change from negative to >= 0 ends a step (layout STOP_* codes)."""
@@ -221,6 +196,31 @@ def _rudder_order(code: int, fpar: np.ndarray, s: np.ndarray, current: float, in
     else:
         order = current
     return min(max(order, -dmax), dmax)
+
+
+@jit
+def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
+               out: np.ndarray, work: np.ndarray) -> None:
+    """:func:`rk4` for a plain vessel (rhs.is_plain), the protocol loop's choice for it: the
+    same stages and sums with :func:`rhs.derivatives_plain`, so bit-identical to rk4 there
+    (the states the plain vessel does not move have zero derivatives in both). A separate
+    function rather than a flag on rk4: the flag must be a compile-time constant at the
+    inlined call of the right-hand side for the compiler to drop the code tests (about
+    -17 % a step on the plain MMG KVLCC2, issue 14)."""
+    tmp = work[4]
+    for j in range(4):
+        a = _RK4_A[j]
+        if j == 0:
+            for i in range(N_STATE):
+                tmp[i] = s[i]
+        else:
+            for i in range(N_STATE):
+                tmp[i] = s[i] + a * h * work[j - 1, i]
+        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+        derivatives_plain(tmp, P, ctrl, work[j])
+    for i in range(N_STATE):
+        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
+                                   + work[3, i])
 
 
 @jit
