@@ -52,6 +52,30 @@ def test_the_plain_fixture_takes_the_fast_path(plain_run: tuple) -> None:
     assert is_plain(sim.model.P)
 
 
+@pytest.mark.parametrize("man", [
+    shipsim.turning_circle(rudder=math.radians(35.0), side="port", duration=900.0),
+    shipsim.zigzag(rudder=math.radians(10.0), heading=math.radians(10.0)),
+    shipsim.turning_circle(rudder=math.radians(20.0)),  # ends on a located heading event
+], ids=["turn", "zigzag", "event"])
+def test_fast_loop_equals_the_general_loop(man: shipsim.Manoeuvre) -> None:
+    """run_protocol_plain (what integrate runs for the fixture) and the general run_protocol
+    record the same times, states, steps, orders and step ends, bit for bit."""
+    sim = shipsim.Simulation(shipsim.load_vessel(PLAIN), man)
+    si, sf = sim._protocol
+    runs = []
+    for fn in (K.run_protocol, K.run_protocol_plain):
+        cap = sim._capacity
+        bufs = (np.empty(cap), np.empty((cap, N_STATE)), np.empty(cap, dtype=np.int64),
+                np.empty((cap, Lo.N_ORD)), np.full(si.shape[0], np.nan),
+                np.zeros(si.shape[0], dtype=np.int64))
+        status, k = fn(sim.approach_state, 0.0, sim.model.P, sim.dt, si, sf, *bufs)
+        runs.append((status, k, [b[:k] for b in bufs[:4]], bufs[4], bufs[5]))
+    (st_g, k_g, rec_g, end_g, flag_g), (st_p, k_p, rec_p, end_p, flag_p) = runs
+    assert st_g == st_p == Lo.ST_OK and k_g == k_p > 100
+    assert all(np.array_equal(a, b) for a, b in zip(rec_g, rec_p, strict=True))
+    assert np.array_equal(end_g, end_p) and np.array_equal(flag_g, flag_p)
+
+
 def test_fast_rhs_equals_the_general_one(plain_run: tuple) -> None:
     """derivatives_plain == derivatives, bit for bit, at every state of both runs."""
     sim, states = plain_run

@@ -21,6 +21,7 @@ from shipsim.components import rudder as RU
 from shipsim.engine import kernel as _kernel
 from shipsim.engine import layout as Lo
 from shipsim.engine.bind import bind
+from shipsim.engine.rhs import is_plain
 from shipsim.engine.state import (
     AUX_FIELDS,
     I_AZ1,
@@ -433,6 +434,8 @@ def integrate(model: BoundModel, s0: np.ndarray, steps_i: np.ndarray, steps_f: n
     cap = check_run(model, steps_i, steps_f, dt) if capacity is None else capacity
     s0 = np.ascontiguousarray(s0, dtype=np.float64)
     n_steps = steps_i.shape[0]
+    # a plain vessel runs the specialised loop (bit-identical, faster): chosen once a run
+    run = _kernel.run_protocol_plain if is_plain(model.P) else _kernel.run_protocol
     while True:
         t_out = np.empty(cap)
         s_out = np.empty((cap, N_STATE))
@@ -440,8 +443,8 @@ def integrate(model: BoundModel, s0: np.ndarray, steps_i: np.ndarray, steps_f: n
         ord_out = np.empty((cap, Lo.N_ORD))
         step_end = np.full(n_steps, np.nan)
         step_flag = np.zeros(n_steps, dtype=np.int64)
-        status, k = _kernel.run_protocol(s0, t0, model.P, dt, steps_i, steps_f, t_out, s_out,
-                                         step_out, ord_out, step_end, step_flag)
+        status, k = run(s0, t0, model.P, dt, steps_i, steps_f, t_out, s_out, step_out,
+                        ord_out, step_end, step_flag)
         if status != Lo.ST_BUFFER_FULL:
             break
         cap_max = max(max_record_bytes() // SAMPLE_BYTES, 64)

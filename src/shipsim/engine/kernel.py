@@ -14,7 +14,7 @@ from shipsim.components import machinery as MA
 from shipsim.components import rudder as RU
 from shipsim.engine import layout as Lo
 from shipsim.engine.laws import heading_assist, rudder_feedback, speed_order, update_memory, wrap
-from shipsim.engine.rhs import derivatives, derivatives_plain, is_plain
+from shipsim.engine.rhs import derivatives, derivatives_plain
 from shipsim.engine.state import (
     I_AZ1,
     I_DELTA,
@@ -95,7 +95,7 @@ def _ramp_rate(target: float, current: float, rate: float, h: float) -> tuple[fl
 @jit
 def _locate(s: np.ndarray, t: float, h: float, g0: float, g1: float, code: int, psi0: float,
             value: float, sign: float, P: np.ndarray, ctrl: np.ndarray, out: np.ndarray,
-            work: np.ndarray, aux: np.ndarray, plain: bool) -> float:
+            work: np.ndarray, aux: np.ndarray) -> float:
     """Find the step length in (0, h] at which the stop function crosses zero.
 
     Illinois regula falsi on the step length, each trial a fresh RK4 step from ``s`` (so the
@@ -109,10 +109,7 @@ def _locate(s: np.ndarray, t: float, h: float, g0: float, g1: float, code: int, 
     theta = h
     for _ in range(30):
         theta = lo + (hi - lo) * (-glo) / (ghi - glo)
-        if plain:  # the step the loop takes (run_protocol)
-            _rk4_plain(s, t, theta, P, ctrl, out, work)
-        else:
-            rk4(s, t, theta, P, ctrl, out, work, aux)
+        rk4(s, t, theta, P, ctrl, out, work, aux)  # (on a plain vessel == _rk4_plain)
         g = stop_function(code, out, psi0, value, sign)
         if abs(g) < 1e-11 * (1.0 + abs(value)) or hi - lo < 1e-12 * h:
             break
@@ -201,7 +198,7 @@ def _rudder_order(code: int, fpar: np.ndarray, s: np.ndarray, current: float, in
 @jit
 def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
                out: np.ndarray, work: np.ndarray) -> None:
-    """:func:`rk4` for a plain vessel (rhs.is_plain), the protocol loop's choice for it: the
+    """:func:`rk4` for a plain vessel (rhs.is_plain), the step of run_protocol_plain: the
     same stages and sums with :func:`rhs.derivatives_plain`, so bit-identical to rk4 there
     (the states the plain vessel does not move have zero derivatives in both). A separate
     function rather than a flag on rk4: the flag must be a compile-time constant at the
@@ -235,17 +232,25 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
     condition, 2 if on its time limit, 0 if not reached. The heading reference psi_0 is the
     heading at the start. Returns (status, number of records); status ST_DIVERGED leaves the
     offending state as the last record; ST_BUFFER_FULL asks the caller for larger buffers.
-
-    The loop is compiled twice, chosen once here: for a plain vessel (rhs.is_plain) with
-    ``plain`` a constant, so that the compiler leaves out the tests and loops of what such
-    a vessel lacks (thrusters, a second shaft, a plant, a lag gear) and calls the plain
-    RK4 step; otherwise the general loop. Both give bit-identical results on a plain vessel.
+    Serves every vessel; :func:`run_protocol_plain` is the faster equal for a plain one.
     """
-    if is_plain(P):
-        return _protocol_loop(s0, t0, P, h0, steps_i, steps_f, t_out, s_out, step_out,
-                              ord_out, step_end, step_flag, True)
     return _protocol_loop(s0, t0, P, h0, steps_i, steps_f, t_out, s_out, step_out, ord_out,
                           step_end, step_flag, False)
+
+
+@jit
+def run_protocol_plain(s0: np.ndarray, t0: float, P: np.ndarray, h0: float,
+                       steps_i: np.ndarray, steps_f: np.ndarray, t_out: np.ndarray,
+                       s_out: np.ndarray, step_out: np.ndarray, ord_out: np.ndarray,
+                       step_end: np.ndarray, step_flag: np.ndarray) -> tuple[int, int]:
+    """:func:`run_protocol` for a plain vessel (the caller checks rhs.is_plain(P), once per
+    run): the same loop with ``plain`` a constant, so that the compiler leaves out the tests
+    and loops of what such a vessel lacks (thrusters, a second shaft, a plant, a lag gear)
+    and steps with :func:`_rk4_plain`; bit-identical to run_protocol there. A separate entry
+    point rather than a branch in run_protocol so that it is compiled only when a plain
+    vessel first runs (the cold compile of the other vessels does not grow)."""
+    return _protocol_loop(s0, t0, P, h0, steps_i, steps_f, t_out, s_out, step_out, ord_out,
+                          step_end, step_flag, True)
 
 
 @jit_inline
@@ -253,7 +258,7 @@ def _protocol_loop(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i:
                    steps_f: np.ndarray, t_out: np.ndarray, s_out: np.ndarray,
                    step_out: np.ndarray, ord_out: np.ndarray, step_end: np.ndarray,
                    step_flag: np.ndarray, plain: bool) -> tuple[int, int]:
-    """:func:`run_protocol`'s loop; ``plain`` a compile-time constant (rhs.is_plain(P))."""
+    """:func:`run_protocol`'s loop; ``plain`` a compile-time constant (run_protocol_plain)."""
     cap = t_out.shape[0]
     s = s0.copy()
     s_new = np.empty(N_STATE)
@@ -377,7 +382,7 @@ def _protocol_loop(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i:
                 if g1 >= 0.0:
                     if g0 < 0.0:
                         h = _locate(s, t, h, g0, g1, code, psi0, value, sign, P, ctrl, s_new,
-                                    work, aux, plain)
+                                    work, aux)
                         g = stop_function(code, s_new, psi0, value, sign)
                         if _diverged(s_new, P) or g < -1e-6 * (1.0 + abs(value)):
                             _record(k - 1 if k >= cap else k, t + h, s_new, i, orders,

@@ -103,7 +103,7 @@ def is_plain(P: np.ndarray) -> bool:
     no reversing or zero-drift side force, thrusters, roll, current or wind. For such a
     vessel every model-code test of :func:`derivatives` has a known outcome, and
     :func:`derivatives_plain` (the same code with those tests left out at compile time)
-    gives bit-identical derivatives; the protocol loop chooses it once per run."""
+    gives bit-identical derivatives; engine.core.integrate chooses it once per run."""
     return (P[Lo.P_HULL_MODEL] == HU.MMG and not P[Lo.P_HULL_UREF] > 0.0
             and P[Lo.P_PROP_MODEL] == PR.MMG and P[Lo.P_PROP_INFLOW] != PR.INFLOW_KOBAYASHI
             and P[Lo.P_WAKE_MODE] == Lo.WAKE_YY15 and P[Lo.P_TDED_MODE] != Lo.TDED_TABLE
