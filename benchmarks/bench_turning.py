@@ -34,9 +34,9 @@ each figure):
   written again from plain_mmg's equations on a tuple state with pre-combined constants
   (the inverse mass matrix, force scales), the faster of the two; indices ``*_hand2``.
   The fixture takes the engine's plain-vessel path (engine.rhs.is_plain). Measured on the
-  shared 2-core machine at load 5-6, five runs of ``--json --repeat 7`` (three
-  ``--clock cpu``, two wall): per_step_us / hand_kernel_per_step_us 1.06-1.16 (target
-  <= 1.25; 1.43 before the plain path), per_step_us / hand_kernel2_per_step_us 1.23-1.39.
+  shared 2-core machine, eight runs of ``--json --repeat 7`` (five ``--clock cpu``, three
+  wall; load 2-6): per_step_us / hand_kernel_per_step_us 1.06-1.21 (target <= 1.25; 1.43
+  before the plain path), per_step_us / hand_kernel2_per_step_us 1.23-1.44.
 - ``destroyer_ms``: the built-in destroyer, 35 deg turn from 25 kn at default settings
   (``Simulation.run_raw``), and ``destroyer_dt_s``, its default step.
 """
