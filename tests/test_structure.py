@@ -25,12 +25,12 @@ FUNCTION_ALLOW: dict[str, str] = {
     # One compiled (numba) loop: the RK4 steps, the exact actuator ramps, the stop conditions
     # located inside the step and the recording share their locals in one frame; split into
     # jitted helpers they would pass a dozen arrays and scalars per step of the hot loop.
-    "engine/kernel.py:run_protocol":
+    "engine/kernel.py:_protocol_loop":
         "compiled protocol loop (RK4, ramps, in-step events) kept in one numba frame",
     # The compiled right-hand side: the general equations of motion with every family's
     # dispatcher call and the current/wind kinematics; the family physics already lives in
     # components/ and models/, what is left is the one sum of forces the engine inlines.
-    "engine/rhs.py:derivatives":
+    "engine/rhs.py:_derivatives":
         "compiled right-hand side: one inlined sum of the families' forces and the EOM",
 }
 

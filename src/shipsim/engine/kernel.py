@@ -14,7 +14,7 @@ from shipsim.components import machinery as MA
 from shipsim.components import rudder as RU
 from shipsim.engine import layout as Lo
 from shipsim.engine.laws import heading_assist, rudder_feedback, speed_order, update_memory, wrap
-from shipsim.engine.rhs import derivatives
+from shipsim.engine.rhs import derivatives, derivatives_plain
 from shipsim.engine.state import (
     I_AZ1,
     I_DELTA,
@@ -29,7 +29,7 @@ from shipsim.engine.state import (
     N_AUX,
     N_STATE,
 )
-from shipsim.engine.step import _actuator_gain, _split, rk4
+from shipsim.engine.step import _RK4_A, _actuator_gain, _split, rk4
 from shipsim.models._jit import jit, jit_inline
 from shipsim.models.actuator import clamped_lag_switch
 
@@ -80,7 +80,7 @@ def _locate(s: np.ndarray, t: float, h: float, g0: float, g1: float, code: int, 
     theta = h
     for _ in range(30):
         theta = lo + (hi - lo) * (-glo) / (ghi - glo)
-        rk4(s, t, theta, P, ctrl, out, work, aux)
+        rk4(s, t, theta, P, ctrl, out, work, aux)  # (on a plain vessel == _rk4_plain)
         g = stop_function(code, out, psi0, value, sign)
         if abs(g) < 1e-11 * (1.0 + abs(value)) or hi - lo < 1e-12 * h:
             break
@@ -178,6 +178,31 @@ def _rudder_order(code: int, fpar: np.ndarray, s: np.ndarray, current: float, in
 
 
 @jit
+def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
+               out: np.ndarray, work: np.ndarray) -> None:
+    """:func:`rk4` for a plain vessel (rhs.is_plain), the step of run_protocol_plain: the
+    same stages and sums with :func:`rhs.derivatives_plain`, so bit-identical to rk4 there
+    (the states the plain vessel does not move have zero derivatives in both). A separate
+    function rather than a flag on rk4: the flag must be a compile-time constant at the
+    inlined call of the right-hand side for the compiler to drop the code tests (about
+    -17 % a step on the plain MMG KVLCC2, issue 14)."""
+    tmp = work[4]
+    for j in range(4):
+        a = _RK4_A[j]
+        if j == 0:
+            for i in range(N_STATE):
+                tmp[i] = s[i]
+        else:
+            for i in range(N_STATE):
+                tmp[i] = s[i] + a * h * work[j - 1, i]
+        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+        derivatives_plain(tmp, P, ctrl, work[j])
+    for i in range(N_STATE):
+        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
+                                   + work[3, i])
+
+
+@jit
 def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: np.ndarray,
                  steps_f: np.ndarray, t_out: np.ndarray, s_out: np.ndarray,
                  step_out: np.ndarray, ord_out: np.ndarray, step_end: np.ndarray,
@@ -189,7 +214,33 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
     condition, 2 if on its time limit, 0 if not reached. The heading reference psi_0 is the
     heading at the start. Returns (status, number of records); status ST_DIVERGED leaves the
     offending state as the last record; ST_BUFFER_FULL asks the caller for larger buffers.
+    Serves every vessel; :func:`run_protocol_plain` is the faster equal for a plain one.
     """
+    return _protocol_loop(s0, t0, P, h0, steps_i, steps_f, t_out, s_out, step_out, ord_out,
+                          step_end, step_flag, False)
+
+
+@jit
+def run_protocol_plain(s0: np.ndarray, t0: float, P: np.ndarray, h0: float,
+                       steps_i: np.ndarray, steps_f: np.ndarray, t_out: np.ndarray,
+                       s_out: np.ndarray, step_out: np.ndarray, ord_out: np.ndarray,
+                       step_end: np.ndarray, step_flag: np.ndarray) -> tuple[int, int]:
+    """:func:`run_protocol` for a plain vessel (the caller checks rhs.is_plain(P), once per
+    run): the same loop with ``plain`` a constant, so that the compiler leaves out the tests
+    and loops of what such a vessel lacks (thrusters, a second shaft, a plant, a lag gear)
+    and steps with :func:`_rk4_plain`; bit-identical to run_protocol there. A separate entry
+    point rather than a branch in run_protocol so that it is compiled only when a plain
+    vessel first runs (the cold compile of the other vessels does not grow)."""
+    return _protocol_loop(s0, t0, P, h0, steps_i, steps_f, t_out, s_out, step_out, ord_out,
+                          step_end, step_flag, True)
+
+
+@jit_inline
+def _protocol_loop(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: np.ndarray,
+                   steps_f: np.ndarray, t_out: np.ndarray, s_out: np.ndarray,
+                   step_out: np.ndarray, ord_out: np.ndarray, step_end: np.ndarray,
+                   step_flag: np.ndarray, plain: bool) -> tuple[int, int]:
+    """:func:`run_protocol`'s loop; ``plain`` a compile-time constant (run_protocol_plain)."""
     cap = t_out.shape[0]
     s = s0.copy()
     s_new = np.empty(N_STATE)
@@ -205,8 +256,10 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
         az_ord[j] = s0[I_AZ1 + j]
     psi0 = s0[I_PSI]
     dmax = P[Lo.P_DMAX]
-    lag = P[Lo.P_GEAR] == RU.GEAR_LAG
-    plant = P[Lo.P_SHAFT] == MA.PLANT
+    lag = not plain and P[Lo.P_GEAR] == RU.GEAR_LAG
+    plant = not plain and P[Lo.P_SHAFT] == MA.PLANT
+    twin = not plain and P[Lo.P_NSHAFT] == 2.0
+    n_thr = 0 if plain else int(P[Lo.P_NTHR])
     ie = I_WF if plant else I_N  # the state the engine order drives
     e_max = P[Lo.P_WFMAX] if plant else P[Lo.P_NMAX]
     e_min = 0.0 if plant else -P[Lo.P_NAST]
@@ -234,7 +287,7 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
         elif law2 == Lo.LAW_FIXED:
             orders[2] = min(max(fpar[Lo.S_ENG2_P0], -P[Lo.P_NAST]), P[Lo.P_NMAX])
         tlaw = steps_i[i, Lo.S_THR_LAW]
-        for j in range(int(P[Lo.P_NTHR])):  # azimuth orders (bit j: thruster j ordered)
+        for j in range(n_thr):  # azimuth orders (bit j: thruster j ordered)
             if (steps_i[i, Lo.S_THR_AZ_MASK] >> j) & 1:  # steering from the mounted angle
                 az_ord[j] = fpar[Lo.S_THR_AZ1 + j] - P[Lo.P_THR + j * Lo.THR_SIZE + Lo.TH_ANGLE]
         elaw = steps_i[i, Lo.S_ENGINE_LAW]
@@ -257,13 +310,14 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
                 else:
                     orders[0] = _rudder_order(rlaw, fpar, s, orders[0], integ, dmax,
                                               P[Lo.P_L])
-                if tlaw == Lo.THR_HEADING_ASSIST and P[Lo.P_NTHR] > 0.0:
+                if tlaw == Lo.THR_HEADING_ASSIST and n_thr > 0:
                     orders[3] = heading_assist(rlaw, fpar, s, mem) * P[Lo.P_THR + Lo.TH_TMAX]
                 if elaw == Lo.LAW_SPEED_PI and not plant:
                     orders[1], hold_e = speed_order(fpar, s, mem, e_min, e_max)
-                    if P[Lo.P_NSHAFT] == 2.0 and law2 == Lo.ENG2_SAME:
+                    if twin and law2 == Lo.ENG2_SAME:
                         orders[2] = orders[1]
-                _thruster_orders(tlaw, fpar, s, psi0, P, orders)
+                if n_thr > 0:  # (no thruster: the orders are not written)
+                    _thruster_orders(tlaw, fpar, s, psi0, P, orders)
                 t_sample = t + period
             if k == 1:  # the first orders apply from the start: record them there
                 for j in range(Lo.N_ORD):
@@ -277,16 +331,16 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
                 h = min(h, _split(clamped_lag_switch(s[I_DELTA], orders[0], g, R), h0))
             else:
                 dd, h_d = _ramp_rate(orders[0], s[I_DELTA], P[Lo.P_DRATE], h)
-            for j in range(int(P[Lo.P_NTHR])):  # and where a thruster leaves its rate limit
+            for j in range(n_thr):  # and where a thruster leaves its rate limit
                 g, R = _actuator_gain(P, j)
                 h = min(h, _split(clamped_lag_switch(s[I_TS1 + j], orders[3 + j], g, R), h0))
             dn, h_n = _ramp_rate(orders[1], s[ie], e_rate, h)
-            if P[Lo.P_NSHAFT] == 2.0:
+            if twin:
                 dn2, h_n2 = _ramp_rate(orders[2], s[I_N2], P[Lo.P_NRATE], h)
             else:
                 dn2, h_n2 = 0.0, math.inf
             h = min(h, h_d, h_n, h_n2)
-            for j in range(int(P[Lo.P_NTHR])):  # steerable azimuths, ramped exactly
+            for j in range(n_thr):  # steerable azimuths, ramped exactly
                 daz[j], h_az[j] = _ramp_rate(az_ord[j], s[I_AZ1 + j],
                                              P[Lo.P_THR + j * Lo.THR_SIZE + Lo.TH_SLEW], h)
                 h = min(h, h_az[j])
@@ -297,14 +351,17 @@ def run_protocol(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i: n
             ctrl[Lo.C_DENG2] = dn2
             ctrl[Lo.C_THR1] = orders[3]
             ctrl[Lo.C_THR2] = orders[4]
-            rk4(s, t, h, P, ctrl, s_new, work, aux)
+            if plain:
+                _rk4_plain(s, t, h, P, ctrl, s_new, work)
+            else:
+                rk4(s, t, h, P, ctrl, s_new, work, aux)
             if h_d <= h:  # the rudder ramp ends exactly at the end of this step
                 s_new[I_DELTA] = orders[0]
             if h_n <= h:
                 s_new[ie] = orders[1]
             if h_n2 <= h:
                 s_new[I_N2] = orders[2]
-            for j in range(int(P[Lo.P_NTHR])):
+            for j in range(n_thr):
                 if h_az[j] <= h:
                     s_new[I_AZ1 + j] = az_ord[j]
             if _diverged(s_new, P):  # before any event search: a blow-up is never an event
