@@ -141,19 +141,15 @@ class BoundModel:
     def self_propulsion_rate(self, U: float) -> float:
         """Propeller rate n [1/s] at which straight motion at U [m/s] is steady (X = 0).
 
-        Brent's method on du/dt(n) over (0, n_max]; raises ValueError if the propeller
-        cannot hold U within its rate limit.
+        Brent's method on du/dt(n) over (0, n_max] (xtol = rtol = 1e-12), compiled: the
+        kernel's port of scipy's brentq that studies use for a batch (kernel
+        .self_propulsion_rates), so a single run and a study case get the same root; raises
+        ValueError if the propeller cannot hold U within its rate limit.
         """
-        def surge(n: float) -> float:
-            return float(self.derivative(self.straight_state(U, n))[I_U])
-
-        n_max = float(self.P[Lo.P_NMAX])
-        lo = 1e-6 * n_max
-        if surge(n_max) < 0.0:
-            raise ValueError(_cannot_hold(self.vessel.name, U, n_max))
-        if surge(lo) > 0.0:
-            return lo
-        return float(brentq(surge, lo, n_max, xtol=1e-12, rtol=1e-12))
+        rates, errors = self_propulsion_rates([self], np.array([float(U)]))
+        if errors[0]:
+            raise ValueError(_cannot_hold(self.vessel.name, U, float(self.P[Lo.P_NMAX])))
+        return float(rates[0])
 
     def steady_fuel(self, U: float, n: float, *, limit: float = 1.0) -> float:
         """Fuel flow W_f [kg/s] that holds the shaft at rate n [1/s] while the ship runs
