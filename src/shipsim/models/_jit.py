@@ -34,9 +34,11 @@ def _source_hash() -> str:
     return h.hexdigest()[:16]
 
 
-#: Wall time [s] of a cold compile of the engine on the project's 2-core machine (the first
-#: run on a fresh install: 40-70 s measured, issue 14), quoted in the one-line notice.
-COLD_COMPILE_S: int = 60
+#: Wall time [s] of a cold compile of the engine on the project's 2-core machine, quoted in
+#: the one-line notice: the first `shipsim turning-circle --vessel kvlcc2` with an empty
+#: NUMBA_CACHE_DIR took 290 s of CPU (329 s wall beside a test run) in session 5 of issue 14,
+#: after the right-hand side was inlined at every call site (40-70 s before that).
+COLD_COMPILE_S: int = 300
 
 
 def _cold(folder: Path) -> bool:
