@@ -29,7 +29,7 @@ from shipsim.engine.state import (
     N_AUX,
     N_STATE,
 )
-from shipsim.engine.step import _RK4_A, _actuator_gain, _split, rk4
+from shipsim.engine.step import _actuator_gain, _rk4_sum, _split, _stage_state, rk4
 from shipsim.models._jit import jit, jit_inline
 from shipsim.models.actuator import clamped_lag_switch
 
@@ -188,18 +188,10 @@ def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarra
     -17 % a step on the plain MMG KVLCC2, issue 14)."""
     tmp = work[4]
     for j in range(4):
-        a = _RK4_A[j]
-        if j == 0:
-            for i in range(N_STATE):
-                tmp[i] = s[i]
-        else:
-            for i in range(N_STATE):
-                tmp[i] = s[i] + a * h * work[j - 1, i]
-        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+        ah = _stage_state(s, h, work, j, tmp)
+        ctrl[Lo.C_TIME] = t + ah if j > 0 else t
         derivatives_plain(tmp, P, ctrl, work[j])
-    for i in range(N_STATE):
-        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
-                                   + work[3, i])
+    _rk4_sum(s, h, work, out)
 
 
 @jit

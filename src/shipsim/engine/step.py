@@ -43,20 +43,36 @@ def rk4(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray, out:
         _rk4_shaft(s, t, h, P, ctrl, out, work, aux)
         return
     for j in range(4):
-        a = _RK4_A[j]
-        if j == 0:
-            for i in range(N_STATE):
-                tmp[i] = s[i]
-        else:
-            for i in range(N_STATE):
-                tmp[i] = s[i] + a * h * work[j - 1, i]
-            _exact_actuators(s, a * h, P, ctrl, tmp)
-        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+        ah = _stage_state(s, h, work, j, tmp)
+        if j > 0:
+            _exact_actuators(s, ah, P, ctrl, tmp)
+        ctrl[Lo.C_TIME] = t + ah if j > 0 else t
         derivatives(tmp, P, ctrl, work[j], aux)
+    _rk4_sum(s, h, work, out)
+    _exact_actuators(s, h, P, ctrl, out)
+
+
+@jit_inline
+def _stage_state(s: np.ndarray, h: float, work: np.ndarray, j: int, tmp: np.ndarray
+                 ) -> float:
+    """RK4 stage j's state s + a_j h k_{j-1} into ``tmp`` (s itself for j = 0, with the
+    stage derivatives k in ``work``); returns a_j h."""
+    a = _RK4_A[j]
+    if j == 0:
+        for i in range(N_STATE):
+            tmp[i] = s[i]
+    else:
+        for i in range(N_STATE):
+            tmp[i] = s[i] + a * h * work[j - 1, i]
+    return a * h
+
+
+@jit_inline
+def _rk4_sum(s: np.ndarray, h: float, work: np.ndarray, out: np.ndarray) -> None:
+    """out = s + h/6 (k_1 + 2 k_2 + 2 k_3 + k_4), the stage derivatives in ``work``."""
     for i in range(N_STATE):
         out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
                                    + work[3, i])
-    _exact_actuators(s, h, P, ctrl, out)
 
 
 @jit_inline
@@ -125,17 +141,11 @@ def _rk4_shaft(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarra
     lam = 0.0
     e_half = 1.0
     for j in range(4):
-        a = _RK4_A[j]
-        if j == 0:
-            for i in range(N_STATE):
-                tmp[i] = s[i]
-        else:
-            for i in range(N_STATE):
-                tmp[i] = s[i] + a * h * work[j - 1, i]
-            # stage j's shaft: n_0 + a h exp(lam (a_j - a_{j-1}) h) g_{j-1}
-            tmp[I_N] = n0 + a * h * (1.0 if j == 2 else e_half) * work[j - 1, I_N]
-            _exact_actuators(s, a * h, P, ctrl, tmp)
-        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+        ah = _stage_state(s, h, work, j, tmp)
+        if j > 0:  # stage j's shaft: n_0 + a h exp(lam (a_j - a_{j-1}) h) g_{j-1}
+            tmp[I_N] = n0 + ah * (1.0 if j == 2 else e_half) * work[j - 1, I_N]
+            _exact_actuators(s, ah, P, ctrl, tmp)
+        ctrl[Lo.C_TIME] = t + ah if j > 0 else t
         derivatives(tmp, P, ctrl, work[j], aux)
         if j == 0:  # the shaft's own slope, into work[1] (stage 2 overwrites it)
             e = SHAFT_DIFF_STEP * max(abs(n0), SHAFT_DIFF_FLOOR * P[Lo.P_GT_NN] / P[Lo.P_KG])
@@ -147,9 +157,7 @@ def _rk4_shaft(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarra
             e_half = math.exp(0.5 * lam * h)
         else:
             work[j, I_N] -= lam * (tmp[I_N] - n0)
-    for i in range(N_STATE):
-        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
-                                   + work[3, i])
+    _rk4_sum(s, h, work, out)
     out[I_N] = n0 + h / 6.0 * (e_half * e_half * work[0, I_N]
                                + 2.0 * e_half * (work[1, I_N] + work[2, I_N]) + work[3, I_N])
     _exact_actuators(s, h, P, ctrl, out)
