@@ -20,7 +20,7 @@ import numpy as np
 from shipsim import __version__, grounding, units
 from shipsim.components import depth as shallow_water
 from shipsim.engine import layout as Lo
-from shipsim.engine.core import BoundModel, RawRun, bind, check_run, integrate
+from shipsim.engine.core import BoundModel, RawRun, bind, check_run, integrate, spectral_radius
 from shipsim.engine.state import AUX_FIELDS, I_N, I_U, I_WF
 from shipsim.environment import CALM, Environment
 from shipsim.errors import CapabilityError, InputError, StepWarning
@@ -336,13 +336,9 @@ def _fastest_rate(m: BoundModel, U: float) -> float:
     engine's own fastest-mode estimate; 0 where no steady point exists."""
     rate = m.fastest_mode(U)
     try:
-        J = m.jacobian(m.steady_state(U))
-        keep = np.array([i for i in range(J.shape[0]) if i not in m.exact_states()])
-        ev = np.linalg.eigvals(J[np.ix_(keep, keep)])
+        return max(rate, spectral_radius(m.jacobian(m.steady_state(U)), m.exact_states()))
     except (ValueError, ArithmeticError, np.linalg.LinAlgError):
         return rate
-    ev = ev[np.isfinite(ev)]
-    return max(rate, float(np.max(np.abs(ev)))) if ev.size else rate
 
 
 def simulate(vessel: Vessel | str, manoeuvre: Manoeuvre, *, speed: float | None = None,

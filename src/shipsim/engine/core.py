@@ -288,7 +288,7 @@ class BoundModel:
         except ValueError:  # beyond the propeller's or the plant's reach: no steady point
             state = None
         if state is not None:
-            rate = _spectral_radius(self.jacobian(state), self.exact_states())
+            rate = spectral_radius(self.jacobian(state), self.exact_states())
         if len(_FASTEST) >= FASTEST_CACHE_SIZE:  # bounded: a study binds many variants
             _FASTEST.pop(next(iter(_FASTEST)))
         _FASTEST[key] = rate
@@ -321,7 +321,7 @@ class BoundModel:
         return h
 
 
-def _spectral_radius(J: np.ndarray, leave_out: tuple[int, ...]) -> float:
+def spectral_radius(J: np.ndarray, leave_out: tuple[int, ...]) -> float:
     """Largest |eigenvalue| [1/s] of the Jacobian J without the rows and columns leave_out
     (0 if none is finite)."""
     keep = np.array([i for i in range(J.shape[0]) if i not in leave_out])
