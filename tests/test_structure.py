@@ -135,7 +135,10 @@ def test_entry_points_survive_the_split() -> None:
     from shipsim.metrics import standard as metrics_standard
     from shipsim.plotting import figures
 
-    project = tomllib.loads((SRC.parents[1] / "pyproject.toml").read_text(encoding="utf-8"))
+    # The checkout's pyproject, found from this file: under CI the package is installed
+    # into site-packages (``pip install .``), so it is not beside the package.
+    pyproject = Path(__file__).resolve().parents[1] / "pyproject.toml"
+    project = tomllib.loads(pyproject.read_text(encoding="utf-8"))
     assert project["project"]["scripts"]["shipsim"] == "shipsim.cli:main"
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(
         [str(SRC.parent), os.environ.get("PYTHONPATH", "")])}
