@@ -405,3 +405,22 @@ def test_every_public_name_resolves_lazily() -> None:
             mod.no_such_name  # noqa: B018
     from shipsim import Result, simulate, units  # noqa: F401
     assert shipsim.simulate is simulate
+
+
+def test_control_period_option_reaches_the_simulation(capsys: pytest.CaptureFixture[str]
+                                                      ) -> None:
+    """``--control-period`` sets SolverOptions.control_period (the feedback laws' sampling
+    period [s]); a non-positive or non-finite value is one error line and exit 2."""
+    args = cli._parser().parse_args(["turning-circle", "--vessel", "kvlcc2",
+                                     "--control-period", "2.5"])
+    man = shipsim.turning_circle(rudder=math.radians(35.0))
+    sim = cli._simulation(args, man)
+    assert sim.options.control_period == 2.5
+    from shipsim.engine import layout
+
+    assert sim.control_period == 2.5
+    assert (sim._protocol[1][:, layout.S_CTRL_PERIOD] == 2.5).all()  # packed for the engine
+    for bad in ("0", "-1", "nan", "inf"):
+        assert cli.main(["turning-circle", "--vessel", "kvlcc2", "--control-period", bad]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "--control-period" in err[0] and "positive" in err[0]

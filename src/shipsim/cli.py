@@ -101,6 +101,9 @@ def _simulation(args: argparse.Namespace, man: Manoeuvre) -> Simulation:
     speed = None if args.speed is None else units.knots_to_ms(args.speed)
     rate = None if args.rpm is None else units.rpm_to_rps(args.rpm)
     fuel = None if args.fuel is None else units.lbh_to_kgs(args.fuel)
+    for option, value in (("--dt", args.dt), ("--control-period", args.control_period)):
+        if value is not None and not (math.isfinite(value) and value > 0.0):
+            raise InputError(f"{option} {value:g}: expected a positive time in seconds")
     cur = _pair("--current", args.current)
     wind = _pair("--wind", args.wind)
     spectrum, seed = _gusts(args.gusts)
@@ -108,7 +111,8 @@ def _simulation(args: argparse.Namespace, man: Manoeuvre) -> Simulation:
                       wind_direction=wind[1], gust_spectrum=spectrum, gust_seed=seed,
                       depth=args.depth)
     sim = Simulation(args.vessel, man, speed=speed, rate=rate, fuel=fuel, environment=env,
-                     options=SolverOptions(dt=args.dt), formulation=args.formulation,
+                     options=SolverOptions(dt=args.dt, control_period=args.control_period),
+                     formulation=args.formulation,
                      squat_method=args.squat_method or DEFAULT_METHOD)
     _check_engine_options(args, sim)
     return sim

@@ -48,7 +48,12 @@ def add_common_options(p: argparse.ArgumentParser) -> None:
                         "squat is an error")
     add_squat_method_option(p)
     p.add_argument("--dt", type=float, default=None,
-                   help="RK4 step [s] (default: L_pp/U_0/10, printed)")
+                   help="RK4 step [s] (default: the vessel's own, from its time scales at the "
+                        "approach speed; reported)")
+    p.add_argument("--control-period", type=float, default=None, metavar="SECONDS",
+                   help="how often the manoeuvre's feedback laws (autopilot, yaw-rate law, "
+                        "thruster yaw keeping, speed control) read the state [s] (default: "
+                        "the vessel's default step, also under a smaller --dt)")
     p.add_argument("--plot", type=Path, default=None, help="write the figure (PNG or PDF)")
     p.add_argument("--save", type=Path, default=None, help="write the time series (NetCDF)")
     p.add_argument("--overwrite", action="store_true",

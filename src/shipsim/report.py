@@ -19,7 +19,7 @@ from typing import Any
 
 from shipsim import units
 from shipsim._io import atomic_path
-from shipsim.engine.core import STEPS_PER_LU
+from shipsim.engine.core import FAST_MODE_MARGIN, STEPS_PER_LU
 from shipsim.environment import Environment
 from shipsim.manoeuvres.harbour import backing, lateral_shift, short_turn, stopping
 from shipsim.manoeuvres.standard import Manoeuvre, Side, turning_circle, zigzag
@@ -178,7 +178,7 @@ def _markdown(sim: Simulation, per_run: dict[str, dict[str, Any]],
             f"shallow-water corrections, squat ({sim.squat_method}), trim and UKC along "
             "every run (min_ukc_m below)"]),
         _engine_line(sim),
-        f"- RK4 step {sim.dt:.4g} s (L_pp/V/{STEPS_PER_LU:g}); model: hull {v.hull.model}, "
+        f"- RK4 step {sim.dt:.4g} s ({_step_note(sim)}); model: hull {v.hull.model}, "
         f"propeller {v.propeller.model}, rudder {v.rudder.model}", "",
         "## IMO MSC.137(76)", "", "| criterion | value | limit | unit | margin | verdict |",
         "|---|---|---|---|---|---|",
@@ -202,3 +202,13 @@ def _markdown(sim: Simulation, per_run: dict[str, dict[str, Any]],
         lines += ["", f"Time series: `{stem}.nc` (NetCDF, load with "
                   "`shipsim.Result.from_netcdf`).", ""]
     return "\n".join(lines) + "\n"
+
+
+def _step_note(sim: Any) -> str:
+    """Where the run's step comes from: given, or the vessel's default (BoundModel.default_step:
+    L_pp / max(V, U_0) / STEPS_PER_LU, capped at FAST_MODE_MARGIN of RK4's stability limit of
+    the fastest mode that is not solved in closed form)."""
+    if sim.options.dt is not None:
+        return "given"
+    return (f"default: L_pp/max(V, U_0)/{STEPS_PER_LU:g}, at most {FAST_MODE_MARGIN:g} of "
+            "RK4's stability limit of the fastest mode")

@@ -105,7 +105,7 @@ class BookletData:
         v = self.vessel
         lo, hi = self.steps()
         step = (f"RK4 step {lo:.3g} s" if math.isclose(lo, hi) else
-                f"RK4 step {lo:.3g}-{hi:.3g} s (L_pp/U/10 per case)")
+                f"RK4 step {lo:.3g}-{hi:.3g} s (each case's default step)")
         models = ", ".join(f"{fam} {name}" for fam, name in v.models.items())
         return (f"{v.name}: {models}; formulation {v.formulation}; {step}; "
                 f"shipsim {__version__}")
