@@ -8,6 +8,7 @@ packed coefficients) and the divergence limits. Everything here runs once per ru
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -72,3 +73,13 @@ def _pack_environment(vessel: Vessel, env: Environment, P: np.ndarray) -> None:
     if P[Lo.P_WIND_ON] == WI.NONE and env.wind_speed > 0.0:
         raise BindError(f"{vessel.path}: wind given but the vessel has no [windage] section "
                         "(projected areas for the wind loads); run without wind")
+
+
+def stack_parameters(vectors: Sequence[np.ndarray]) -> np.ndarray:
+    """Parameter vectors P (one per bound model) stacked into rows, read-only as each
+    BoundModel.P is: numba compiles a function once per argument type, and a writable array is
+    another type than a read-only one, so a batch of writable rows would compile the whole
+    engine a second time (as long again as the first run's compile)."""
+    P = np.stack(list(vectors))
+    P.setflags(write=False)
+    return P

@@ -20,7 +20,7 @@ from shipsim.components import binding
 from shipsim.components import rudder as RU
 from shipsim.engine import kernel as _kernel
 from shipsim.engine import layout as Lo
-from shipsim.engine.bind import bind
+from shipsim.engine.bind import bind, stack_parameters
 from shipsim.engine.rhs import is_plain
 from shipsim.engine.state import (
     AUX_FIELDS,
@@ -345,8 +345,8 @@ def self_propulsion_rates(models: list[BoundModel], U: np.ndarray) -> tuple[np.n
     out = np.empty(U.shape[0])
     status = np.empty(U.shape[0], dtype=np.int64)
     if U.shape[0]:
-        P = np.stack([m.P for m in models])
-        _kernel.self_propulsion_rates(P, U, out, status)
+        _kernel.self_propulsion_rates(stack_parameters([m.P for m in models]), U, out,
+                                      status)
     errors = ["" if status[i] != 1 else
               "ValueError: " + _cannot_hold(m.vessel.name, float(U[i]), float(m.P[Lo.P_NMAX]))
               for i, m in enumerate(models)]
@@ -503,7 +503,7 @@ def integrate_batch(models: list[BoundModel], S0: np.ndarray, steps_i: np.ndarra
     """
     _check_protocol_shape(steps_i, steps_f)
     N = S0.shape[0]
-    P = np.stack([m.P for m in models])
+    P = stack_parameters([m.P for m in models])
     h_min = float(np.min(np.asarray(dt)))
     _check_size(models[0].vessel.name if models else "batch", steps_i, steps_f, h_min, N)
     cap = int(np.max(np.sum(steps_f[..., Lo.S_MAX_DURATION], axis=1) / np.asarray(dt)

@@ -14,7 +14,7 @@ from shipsim.components import machinery as MA
 from shipsim.components import rudder as RU
 from shipsim.engine import layout as Lo
 from shipsim.engine.laws import heading_assist, rudder_feedback, speed_order, update_memory, wrap
-from shipsim.engine.rhs import derivatives, derivatives_plain
+from shipsim.engine.rhs import derivatives_called, derivatives_plain
 from shipsim.engine.state import (
     I_AZ1,
     I_DELTA,
@@ -406,7 +406,7 @@ def forces_along(s_out: np.ndarray, n: int, P: np.ndarray, aux_out: np.ndarray,
     for k in range(n):
         ctrl[Lo.C_DORD] = s_out[k, I_DELTA]
         ctrl[Lo.C_TIME] = t_out[k]
-        derivatives(s_out[k], P, ctrl, ds, aux)
+        derivatives_called(s_out[k], P, ctrl, ds, aux)
         for j in range(N_AUX):
             aux_out[k, j] = aux[j]
 
@@ -418,7 +418,7 @@ def state_derivative(s: np.ndarray, P: np.ndarray) -> np.ndarray:
     aux = np.empty(0)  # forces not needed
     ctrl = np.zeros(Lo.N_CTRL)
     ctrl[Lo.C_DORD] = s[I_DELTA]
-    derivatives(s, P, ctrl, ds, aux)
+    derivatives_called(s, P, ctrl, ds, aux)
     return ds
 
 
@@ -456,7 +456,7 @@ def _surge_at(U: float, n: float, P: np.ndarray, s: np.ndarray, ds: np.ndarray,
         s[I_N2] = n
     for i in range(Lo.N_CTRL):
         ctrl[i] = 0.0
-    derivatives(s, P, ctrl, ds, aux)
+    derivatives_called(s, P, ctrl, ds, aux)
     return ds[I_U]
 
 

@@ -124,6 +124,17 @@ def derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
     _derivatives(s, P, ctrl, ds, aux, False)
 
 
+@jit
+def derivatives_called(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
+                       aux: np.ndarray) -> None:
+    """:func:`derivatives` compiled once as a function of its own, for the call sites outside
+    the RK4 step (the component forces along a run, the state derivative for root finding and
+    linearisation, the self-propulsion surge): there a call costs nothing against the work,
+    while every inlined copy of the right-hand side adds tens of seconds to the first run's
+    compile (issue 14, item 7)."""
+    _derivatives(s, P, ctrl, ds, aux, False)
+
+
 @jit_inline
 def derivatives_plain(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray
                       ) -> None:

@@ -14,7 +14,7 @@ import numpy as np
 from shipsim.components import machinery as MA
 from shipsim.components import rudder as RU
 from shipsim.engine import layout as Lo
-from shipsim.engine.rhs import derivatives
+from shipsim.engine.rhs import derivatives, derivatives_called
 from shipsim.engine.state import I_DELTA, I_N, I_TS1, N_STATE
 from shipsim.models._jit import jit, jit_inline
 from shipsim.models.actuator import clamped_lag_value
@@ -140,22 +140,30 @@ def _rk4_shaft(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarra
     n0 = s[I_N]
     lam = 0.0
     e_half = 1.0
-    for j in range(4):
-        ah = _stage_state(s, h, work, j, tmp)
-        if j > 0:  # stage j's shaft: n_0 + a h exp(lam (a_j - a_{j-1}) h) g_{j-1}
-            tmp[I_N] = n0 + ah * (1.0 if j == 2 else e_half) * work[j - 1, I_N]
-            _exact_actuators(s, ah, P, ctrl, tmp)
-        ctrl[Lo.C_TIME] = t + ah if j > 0 else t
-        derivatives(tmp, P, ctrl, work[j], aux)
-        if j == 0:  # the shaft's own slope, into work[1] (stage 2 overwrites it)
+    e = 0.0
+    # Five right-hand sides through one call site, of the right-hand side compiled once
+    # (rhs.derivatives_called, not inlined: against a plant's right-hand side the call costs
+    # little, and an inlined copy would add a minute to the first run's compile):
+    # k = 0 stage 1; k = 1 stage 1 with n perturbed, for the shaft's own slope (into work[1],
+    # which stage 2 overwrites); k = 2, 3, 4 stages 2, 3, 4.
+    for k in range(5):
+        j = k - 1 if k > 1 else 0  # the RK4 stage
+        if k == 1:
             e = SHAFT_DIFF_STEP * max(abs(n0), SHAFT_DIFF_FLOOR * P[Lo.P_GT_NN] / P[Lo.P_KG])
             tmp[I_N] = n0 + e
-            derivatives(tmp, P, ctrl, work[1], aux)
+        else:
+            ah = _stage_state(s, h, work, j, tmp)
+            if j > 0:  # stage j's shaft: n_0 + a h exp(lam (a_j - a_{j-1}) h) g_{j-1}
+                tmp[I_N] = n0 + ah * (1.0 if j == 2 else e_half) * work[j - 1, I_N]
+                _exact_actuators(s, ah, P, ctrl, tmp)
+            ctrl[Lo.C_TIME] = t + ah if j > 0 else t
+        derivatives_called(tmp, P, ctrl, work[1 if k == 1 else j], aux)
+        if k == 1:
             lam = (work[1, I_N] - work[0, I_N]) / e
             if not lam < 0.0:  # also NaN
                 lam = 0.0
             e_half = math.exp(0.5 * lam * h)
-        else:
+        elif j > 0:
             work[j, I_N] -= lam * (tmp[I_N] - n0)
     _rk4_sum(s, h, work, out)
     out[I_N] = n0 + h / 6.0 * (e_half * e_half * work[0, I_N]

@@ -13,10 +13,13 @@ from __future__ import annotations
 import hashlib
 import os
 import sys
+import time
 from pathlib import Path
+from typing import Any
 
 import numba
 from numba import njit
+from numba.core import event
 
 #: Packages (relative to shipsim) whose source the compiled code is built from: every module
 #: in them is hashed, so a compiled function wherever it lives is covered.
@@ -50,10 +53,57 @@ def _cold(folder: Path) -> bool:
 
 
 def _notice_if_cold(folder: Path) -> None:
-    """One line on stderr when the compiled engine is not cached yet (the first run)."""
+    """One line on stderr when the compiled engine is not cached yet (the first run), then,
+    on a terminal, the progress of the compile in place (:class:`CompileProgress`)."""
     if _cold(folder):
         print(f"shipsim: compiling the engine (once, about {COLD_COMPILE_S} s)",
               file=sys.stderr, flush=True)
+        if sys.stderr.isatty():
+            event.register("numba:compile", CompileProgress(sys.stderr))
+
+
+class CompileProgress(event.Listener):  # type: ignore[misc]
+    """numba compile-event listener: while shipsim's compiled functions compile, one status
+    line on ``stream`` rewritten in place (the function being compiled, how many are done,
+    the seconds since the first), erased when the outermost compile ends, so that nothing is
+    left between the notice and the run's own output. Registered on a terminal only: a log
+    gets the one notice line."""
+
+    def __init__(self, stream: Any) -> None:
+        self.stream = stream
+        self.depth = 0
+        self.done = 0
+        self.t0: float | None = None
+
+    def on_start(self, ev: Any) -> None:
+        """A compile of a dispatcher starts."""
+        self._event(ev, True)
+
+    def on_end(self, ev: Any) -> None:
+        """A compile of a dispatcher ends."""
+        self._event(ev, False)
+
+    def _event(self, ev: Any, start: bool) -> None:
+        func = getattr(ev.data.get("dispatcher"), "py_func", None)
+        if func is None or not getattr(func, "__module__", "").startswith("shipsim."):
+            return
+        if self.t0 is None:
+            self.t0 = time.monotonic()
+        if start:
+            self.depth += 1
+            self._line(f"{func.__module__.removeprefix('shipsim.')}.{func.__qualname__}")
+        else:
+            self.depth -= 1
+            self.done += 1
+            if self.depth <= 0:
+                self.depth = 0
+                self.stream.write("\r\x1b[K")  # erase the status line
+                self.stream.flush()
+
+    def _line(self, name: str) -> None:
+        elapsed = time.monotonic() - (self.t0 or time.monotonic())
+        self.stream.write(f"\r\x1b[K  {elapsed:4.0f} s, {self.done} compiled: {name}"[:79])
+        self.stream.flush()
 
 
 def _set_cache_dir() -> None:

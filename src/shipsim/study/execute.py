@@ -28,6 +28,7 @@ import numpy as np
 
 from shipsim.engine import kernel as _kernel
 from shipsim.engine import layout as Lo
+from shipsim.engine.bind import stack_parameters
 from shipsim.engine.core import BoundModel, bind, integrate, self_propulsion_rates
 from shipsim.engine.state import N_STATE, STATE_FIELDS
 from shipsim.simulation import check_depth, shallow_approach_speed
@@ -182,7 +183,7 @@ def _stack(index: int, start: int, n: int, ok: list[int], rows: list[Any],
                       np.zeros((0, N_STATE)), e.astype(np.int64), e, np.zeros(0), np.zeros(0),
                       np.zeros(0), rate, errors)
     return _Batch(index=index, start=start, n=n, ok=np.asarray(ok, dtype=np.int64),
-                  models=[r[0] for r in rows], P=np.stack([r[0].P for r in rows]),
+                  models=[r[0] for r in rows], P=stack_parameters([r[0].P for r in rows]),
                   S0=np.stack([r[1] for r in rows]), SI=np.stack([r[2] for r in rows]),
                   SF=np.stack([r[3] for r in rows]), dt=np.array([r[4] for r in rows]),
                   U0=np.array([r[5] for r in rows]), heading=np.array([r[6] for r in rows]),
