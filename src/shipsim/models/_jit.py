@@ -39,9 +39,10 @@ def _source_hash() -> str:
 
 #: Wall time [s] of a cold compile of the engine on the project's 2-core machine, quoted in
 #: the one-line notice: the first `shipsim turning-circle --vessel kvlcc2` with an empty
-#: NUMBA_CACHE_DIR took 290 s of CPU (329 s wall beside a test run) in session 5 of issue 14,
-#: after the right-hand side was inlined at every call site (40-70 s before that).
-COLD_COMPILE_S: int = 300
+#: NUMBA_CACHE_DIR took 150 s of CPU (156 s wall, quiet machine) in session 6 of issue 14,
+#: after the right-hand side was left with one inlined copy outside the hot step (290 s in
+#: session 5 with a copy at every call site; 40-70 s before session 4 inlined it).
+COLD_COMPILE_S: int = 160
 
 
 def _cold(folder: Path) -> bool:
