@@ -227,3 +227,21 @@ def test_depth_sweep_tactical_diameter_grows_as_depth_falls(tmp_path: Path) -> N
     ds = run_study(load_study(f), out=tmp_path / "p", workers=1, progress=False).dataset
     assert ds["status"].values.tolist() == [0, 2]
     assert "plus its squat" in str(ds["error"].sel(depth=23.0).values)
+
+
+def test_cases_of_a_chunk_share_equal_manoeuvres_only() -> None:
+    """study.scenario.apply_parameters with a chunk's memo: cases with the same manoeuvre
+    options share one (immutable) Manoeuvre and Environment, a case with another rudder gets
+    its own, with that rudder angle."""
+    from shipsim.study import ManoeuvreSpec, Scenario
+    from shipsim.study.scenario import apply_parameters
+
+    scen = Scenario(vessel="kvlcc2", manoeuvre=ManoeuvreSpec(kind="turning_circle"))
+    memo: dict[object, object] = {}
+    a = apply_parameters(scen, {"speed": 7.0, "rudder": 0.5}, memo)
+    b = apply_parameters(scen, {"speed": 7.5, "rudder": 0.5}, memo)
+    c = apply_parameters(scen, {"speed": 7.0, "rudder": 0.3}, memo)
+    assert a[2] is b[2] and a[3] is b[3] and a[1] == 7.0 and b[1] == 7.5
+    assert c[2] is not a[2]
+    assert math.isclose(c[2].info["rudder"], 0.3) and math.isclose(a[2].info["rudder"], 0.5)
+    assert apply_parameters(scen, {"rudder": 0.3})[2].info == c[2].info  # no memo: the same

@@ -101,10 +101,11 @@ def prepare(study: Study, index: int, start: int, names: tuple[str, ...],
     n = values.shape[0]
     errors = [""] * n
     cases: list[tuple[int, Any, BoundModel, float, Any]] = []
+    built: dict[Any, Any] = {}  # the chunk's manoeuvres and environments, shared by cases
     for c in range(n):
         try:
-            scales, speed, man, env = apply_parameters(scen, dict(zip(names, values[c],
-                                                                      strict=True)))
+            scales, speed, man, env = apply_parameters(
+                scen, dict(zip(names, values[c], strict=True)), built)
             key = (scales, env)
             if key not in models:
                 models[key] = bind(scaled_vessel(base, scales), env)

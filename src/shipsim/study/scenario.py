@@ -201,18 +201,29 @@ def section_value(v: Vessel, section: str, key: str) -> float:
     return float(value)
 
 
-def apply_parameters(scenario: Scenario, values: Mapping[str, float]) -> tuple[
+def apply_parameters(scenario: Scenario, values: Mapping[str, float],
+                     built: dict[Any, Any] | None = None) -> tuple[
         tuple[tuple[str, str, float], ...], float | None, Manoeuvre, EngineEnvironment]:
     """Split one case's parameter values into (vessel scales, approach speed, manoeuvre,
     environment).
 
     Names: ``rudder``, ``heading`` [rad] (manoeuvre options), ``speed`` [m/s],
     ``scale.<section>.<key>`` [-] (a vessel coefficient factor), and the environment names
-    of ENVIRONMENT_FIELDS.
+    of ENVIRONMENT_FIELDS. ``built``: a dict kept over the cases of a chunk, in which the
+    manoeuvre and the environment (both immutable) are kept per distinct option values, so
+    that cases which differ only in speed or scales share them (a manoeuvre's construction
+    was most of a chunk's set-up in Python).
     """
     scales = tuple((name.split(".")[1], name.split(".")[2], float(val))
                    for name, val in values.items() if name.startswith("scale."))
     overrides = {k: float(values[k]) for k in ("rudder", "heading") if k in values}
     speed = float(values["speed"]) if "speed" in values else scenario.speed
-    env = scenario.environment.engine(**{k: values[k] for k in ENVIRONMENT_NAMES if k in values})
-    return scales, speed, scenario.manoeuvre.build(**overrides), env
+    case_env = {k: values[k] for k in ENVIRONMENT_NAMES if k in values}
+    memo: dict[Any, Any] = {} if built is None else built
+    man_key = ("manoeuvre", tuple(sorted(overrides.items())))
+    if man_key not in memo:
+        memo[man_key] = scenario.manoeuvre.build(**overrides)
+    env_key = ("environment", tuple(sorted(case_env.items())))
+    if env_key not in memo:
+        memo[env_key] = scenario.environment.engine(**case_env)
+    return scales, speed, memo[man_key], memo[env_key]
