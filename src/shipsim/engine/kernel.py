@@ -26,10 +26,12 @@ from shipsim.engine.state import (
     I_U,
     I_V,
     I_WF,
+    I_X,
+    I_Y,
     N_AUX,
     N_STATE,
 )
-from shipsim.engine.step import _actuator_gain, _rk4_sum, _split, _stage_state, rk4
+from shipsim.engine.step import _RK4_A, _actuator_gain, _split, rk4
 from shipsim.models._jit import jit, jit_inline
 from shipsim.models.actuator import clamped_lag_switch
 
@@ -177,6 +179,13 @@ def _rudder_order(code: int, fpar: np.ndarray, s: np.ndarray, current: float, in
     return min(max(order, -dmax), dmax)
 
 
+#: The states a plain vessel (rhs.is_plain) moves: surge, sway, yaw rate, position, heading,
+#: rudder angle and propeller rate. The others (plant fuel flow, second shaft, thrusters,
+#: roll, azimuths) have zero derivatives there, so :func:`_rk4_plain` carries them as
+#: s + 0.0 (what RK4 gives them) without the stage arithmetic.
+_PLAIN_MOVED = (I_U, I_V, I_R, I_X, I_Y, I_PSI, I_DELTA, I_N)
+
+
 @jit
 def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
                out: np.ndarray, work: np.ndarray) -> None:
@@ -187,11 +196,20 @@ def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarra
     inlined call of the right-hand side for the compiler to drop the code tests (about
     -17 % a step on the plain MMG KVLCC2, issue 14)."""
     tmp = work[4]
+    for i in range(N_STATE):  # stage 1's state; the states not moved keep s + 0.0 after it
+        tmp[i] = s[i]
     for j in range(4):
-        ah = _stage_state(s, h, work, j, tmp)
-        ctrl[Lo.C_TIME] = t + ah if j > 0 else t
+        a = _RK4_A[j]
+        if j > 0:
+            for i in _PLAIN_MOVED:
+                tmp[i] = s[i] + a * h * work[j - 1, i]
+        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
         derivatives_plain(tmp, P, ctrl, work[j])
-    _rk4_sum(s, h, work, out)
+    for i in range(N_STATE):
+        out[i] = s[i] + 0.0
+    for i in _PLAIN_MOVED:
+        out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
+                                   + work[3, i])
 
 
 @jit
