@@ -135,16 +135,18 @@ class Vessel:
     telegraph: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
     source: str = field(default="", repr=False, compare=False)
 
-    @property
+    @functools.cached_property
     def capabilities(self) -> tuple[str, ...]:
-        """What the vessel can do (components.registry.CAPABILITIES), from its variants."""
+        """What the vessel can do (components.registry.CAPABILITIES), from its variants;
+        computed once per vessel (every field it reads is immutable), as a run asks for it
+        several times."""
         from shipsim.components.binding import capabilities
 
         return capabilities(self)
 
-    @property
+    @functools.cached_property
     def references(self) -> tuple[str, ...]:
-        """Keys (docs/references.md) of the works its models come from."""
+        """Keys (docs/references.md) of the works its models come from (computed once)."""
         from shipsim.components.binding import references
 
         return references(self)
