@@ -71,6 +71,28 @@ class SolverOptions:
                 raise ValueError(f"{name} = {v!r}: expected a positive time in seconds")
 
 
+#: Bound models of the last few (vessel, environment) pairs [count]: repeated runs of one
+#: vessel (a user's loop, the console, the API by name) bind it once. A BoundModel is
+#: immutable (P read-only); shipsim's choice of size, a few kB each.
+BOUND_CACHE_SIZE = 32
+_BOUND: dict[tuple[int, Environment], BoundModel] = {}
+
+
+def _bound(vessel: Vessel, environment: Environment) -> BoundModel:
+    """``bind(vessel, environment)``, kept for this vessel object (by identity: the cached
+    model holds the vessel, so its id cannot be reused while the entry lives) and this
+    (immutable, hashable) environment."""
+    key = (id(vessel), environment)
+    model = _BOUND.get(key)
+    if model is not None and model.vessel is vessel:
+        return model
+    model = bind(vessel, environment)
+    if len(_BOUND) >= BOUND_CACHE_SIZE:
+        _BOUND.pop(next(iter(_BOUND)), None)  # the oldest entry
+    _BOUND[key] = model
+    return model
+
+
 @dataclass(frozen=True)
 class Simulation:
     """A vessel (or its name/path), a manoeuvre and the approach condition.
@@ -111,7 +133,7 @@ class Simulation:
         v = self.vessel if isinstance(self.vessel, Vessel) else load_vessel(self.vessel)
         v = v.with_formulation(self.formulation)
         check_capabilities(v, self.manoeuvre, self.environment)
-        return bind(v, self.environment)
+        return _bound(v, self.environment)
 
     @cached_property
     def approach_speed(self) -> float:
