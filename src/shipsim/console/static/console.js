@@ -722,4 +722,8 @@ window.shipsimConsole = view;  // for tests and the browser's developer tools
 wireControls();
 wireChart();
 setStale(true);
-connect();
+// Connect once every script of the page has run: instructor.js and replay.js register their
+// hello hooks after this file, and a hello that arrived before them (the socket can open
+// while the next script is still being fetched) would skip their panels.
+if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", connect);
+else connect();
