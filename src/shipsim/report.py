@@ -19,7 +19,12 @@ from typing import Any
 
 from shipsim import units
 from shipsim._io import atomic_path
-from shipsim.engine.core import FAST_MODE_MARGIN, STEPS_PER_LU
+from shipsim.engine.core import (
+    FAST_MODE_MARGIN,
+    SHAFT_TRANSIENT_SPEED,
+    SHAFT_TRANSIENT_TAUS,
+    STEPS_PER_LU,
+)
 from shipsim.environment import Environment
 from shipsim.manoeuvres.harbour import backing, lateral_shift, short_turn, stopping
 from shipsim.manoeuvres.standard import Manoeuvre, Side, turning_circle, zigzag
@@ -204,11 +209,17 @@ def _markdown(sim: Simulation, per_run: dict[str, dict[str, Any]],
     return "\n".join(lines) + "\n"
 
 
-def _step_note(sim: Any) -> str:
-    """Where the run's step comes from: given, or the vessel's default (BoundModel.default_step:
-    L_pp / max(V, U_0) / STEPS_PER_LU, capped at FAST_MODE_MARGIN of RK4's stability limit of
-    the fastest mode that is not solved in closed form)."""
+def _step_note(sim: Simulation) -> str:
+    """Where the run's step comes from: given, or the vessel's default
+    (BoundModel.default_step: L_pp / max(V, U_0) / STEPS_PER_LU, at most FAST_MODE_MARGIN of
+    RK4's stability limit of the fastest mode not solved in closed form, and for a plant-driven
+    run from below SHAFT_TRANSIENT_SPEED U_0 at most SHAFT_TRANSIENT_TAUS shaft time
+    constants)."""
     if sim.options.dt is not None:
         return "given"
-    return (f"default: L_pp/max(V, U_0)/{STEPS_PER_LU:g}, at most {FAST_MODE_MARGIN:g} of "
+    note = (f"default: L_pp/max(V, U_0)/{STEPS_PER_LU:g}, at most {FAST_MODE_MARGIN:g} of "
             "RK4's stability limit of the fastest mode")
+    if sim.model.vessel.machinery is not None and (
+            sim.approach_speed < SHAFT_TRANSIENT_SPEED * sim.model.vessel.U_0):
+        note += f" and {SHAFT_TRANSIENT_TAUS:g} shaft time constants"
+    return note
