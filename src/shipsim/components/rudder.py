@@ -294,4 +294,6 @@ def rudder_one(u: float, v: float, r: float, U: float, beta: float, rp: float, n
                                                   P[Lo.P_FA])
     X_R, Y_R, N_R = rudder_forces_mmg(F_N, delta, P[Lo.P_TR], P[Lo.P_AH], P[Lo.P_XR],
                                       P[Lo.P_XH])
-    return X_R, Y_R, N_R - y_R * X_R, u_R, v_R, alpha_R, F_N
+    if y_R != 0.0:  # (a constant 0.0 for a centre-line rudder: the term is left out)
+        N_R -= y_R * X_R
+    return X_R, Y_R, N_R, u_R, v_R, alpha_R, F_N

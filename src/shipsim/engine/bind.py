@@ -55,10 +55,24 @@ def bind(vessel: Vessel, environment: Environment | None = None) -> BoundModel:
     U0 = vessel.U_0
     P[Lo.P_ULIM] = DIVERGENCE_SPEED_FACTOR * U0
     P[Lo.P_RLIM] = DIVERGENCE_YAW_FACTOR * U0 / L
+    _invert_masses(P)
     P.setflags(write=False)
     from shipsim.engine.core import BoundModel
 
     return BoundModel(vessel=vessel, P=P, environment=environment or CALM)
+
+
+def _invert_masses(P: np.ndarray) -> None:
+    """The constant inverses of the equations of motion (layout.py): 1/M_u and the inverse of
+    the 3-DOF sway-yaw matrix [[A11, A12], [A21, A22]], formed once here, after every writer
+    of those terms (the hull's packing, the roll coupling, the shallow-water corrections). The
+    right-hand side multiplies by them instead of dividing: three divisions fewer on the
+    longest chain of every evaluation (issue 14). A 4-DOF vessel eliminates its roll row per
+    evaluation and solves with its own determinant."""
+    det = P[Lo.P_A11] * P[Lo.P_A22] - P[Lo.P_A12] * P[Lo.P_A21]
+    P[Lo.P_IMU] = 1.0 / P[Lo.P_MU]
+    P[Lo.P_IA11], P[Lo.P_IA12] = P[Lo.P_A22] / det, -P[Lo.P_A12] / det
+    P[Lo.P_IA21], P[Lo.P_IA22] = -P[Lo.P_A21] / det, P[Lo.P_A11] / det
 
 
 def _pack_environment(vessel: Vessel, env: Environment, P: np.ndarray) -> None:

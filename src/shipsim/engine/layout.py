@@ -201,7 +201,14 @@ P_CF_UB = P_CF_ROWS + 18  # ahead/astern blend half-width u_b [m/s]
 # ---- hull normalisation (components.hull speed_reference) ----------------------------------
 P_HULL_UREF = P_CF_UB + 1  # design speed U_d [m/s] of a hull set made nondimensional with it
 #                          ('design', the K1 code's reading); 0: the instantaneous U (MMG)
-N_P = P_HULL_UREF + 1
+# ---- the equations of motion's inverses (engine.bind._invert_masses, after every writer) --
+P_IMU = P_HULL_UREF + 1  # 1 / M_u [1/kg]
+P_IA11 = P_IMU + 1  # the inverse of [[A11, A12], [A21, A22]] (3-DOF rows) [1/kg]
+P_IA12 = P_IA11 + 1  # [1/(kg m)]
+P_IA21 = P_IA12 + 1  # [1/(kg m)]
+P_IA22 = P_IA21 + 1  # [1/(kg m^2)]
+
+N_P = P_IA22 + 1
 TH_X, TH_Y, TH_ANGLE, TH_TMAX, TH_LAG, TH_RATE, TH_D, TH_TABLE, TH_SLEW = range(9)
 # TH_SLEW: slew rate of a steerable azimuth thruster [rad/s]; 0 = the angle is fixed at TH_ANGLE
 TABLE_NONE = 3.0  # effectiveness 1 at all speeds

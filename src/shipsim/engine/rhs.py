@@ -256,16 +256,18 @@ def _derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
             aux[_A_K_R] = K_R
             aux[_A_K_E] = K_E
             aux[_A_K_GM] = K_GM
-    X = X_H + X_P + X_R + X_W + X_S
-    Y = Y_H + Y_R + Y_W + Y_S + Y_P
-    N = N_H + N_R + N_W + N_S + N_P
+    # the rudder's terms last: they come last on the evaluation's longest chain (propeller race,
+    # inflow angle), so the other sums are formed while it runs (issue 14)
+    X = X_H + X_P + X_W + X_S + X_R
+    Y = Y_H + Y_W + Y_S + Y_P + Y_R
+    N = N_H + N_W + N_S + N_P + N_R
     a11 = P[Lo.P_A11]
     a12 = P[Lo.P_A12]
     a21 = P[Lo.P_A21]
     a22 = P[Lo.P_A22]
     b1 = Y - P[Lo.P_CUR] * u * r
     b2 = N - P[Lo.P_CNUR] * u * r
-    ds[I_U] = (X + P[Lo.P_CVR] * v * r + P[Lo.P_CRR] * r * r) / P[Lo.P_MU]
+    ds[I_U] = (X + P[Lo.P_CVR] * v * r + P[Lo.P_CRR] * r * r) * P[Lo.P_IMU]
     cp = math.cos(psi)
     sp = math.sin(psi)
     if roll:  # roll row eliminated: dp/dt = (K - A13 dv/dt) / I_xx (layout.py)
@@ -282,10 +284,9 @@ def _derivatives(s: np.ndarray, P: np.ndarray, ctrl: np.ndarray, ds: np.ndarray,
         ds[I_X] = (u + uc) * cp - (v * cphi + vc) * sp
         ds[I_Y] = (u + uc) * sp + (v * cphi + vc) * cp
         ds[I_PSI] = r * cphi
-    else:
-        det = a11 * a22 - a12 * a21
-        ds[I_V] = (b1 * a22 - a12 * b2) / det
-        ds[I_R] = (a11 * b2 - a21 * b1) / det
+    else:  # the inverse of the sway-yaw matrix, formed at binding (engine.bind)
+        ds[I_V] = P[Lo.P_IA11] * b1 + P[Lo.P_IA12] * b2
+        ds[I_R] = P[Lo.P_IA21] * b1 + P[Lo.P_IA22] * b2
         ds[I_P] = 0.0
         ds[I_PHI] = 0.0
         if record:

@@ -27,7 +27,7 @@ def rudder_inflow_mmg(u_P: float, n: float, K_T: float, D_P: float, H_R: float,
     continuous there (it then lies below epsilon u_P).
     """
     eta = D_P / H_R
-    load = u_P * u_P + 8.0 * K_T * n * n * D_P * D_P / math.pi
+    load = u_P * u_P + K_T * (8.0 / math.pi * n * n * D_P * D_P)  # K_T last: it comes last
     race = math.sqrt(load) if load > 0.0 else 0.0
     inner = u_P + kappa * (race - u_P)
     return epsilon * math.sqrt(eta * inner * inner + (1.0 - eta) * u_P * u_P)
