@@ -1,6 +1,7 @@
-"""The plain-vessel fast path of the engine (engine.rhs.is_plain, derivatives_plain and the
-kernel's _rk4_plain; issue 14 item 5) gives bit-identical results to the general path, and is
-chosen only for vessels whose every model-code test it leaves out has the plain answer.
+"""The plain-vessel fast path of the engine (engine.rhs.is_plain, derivatives_plain, and the
+kernel's run_protocol_plain with its _rk4_plain; issue 14 item 5) gives bit-identical results
+to the general path, and is chosen only for vessels whose every model-code test it leaves out
+has the plain answer.
 
 Expected values: the general path itself (the fast path is the same code with the code tests
 decided at compile time, so equality is exact, not within a tolerance)."""
@@ -89,20 +90,38 @@ def test_fast_rhs_equals_the_general_one(plain_run: tuple) -> None:
             assert np.array_equal(ds_g, ds_p)
 
 
+def _one_step(rudder: float, rate: float, duration: float) -> tuple[np.ndarray, np.ndarray]:
+    """A one-step protocol: rudder and propeller-rate orders held for ``duration`` [s]."""
+    si = np.zeros((1, Lo.N_SI), dtype=np.int64)
+    si[0, Lo.S_RUDDER_LAW] = si[0, Lo.S_ENGINE_LAW] = Lo.LAW_FIXED
+    si[0, Lo.S_ENGINE2_LAW] = Lo.ENG2_SAME
+    si[0, Lo.S_STOP] = Lo.STOP_TIME
+    sf = np.zeros((1, Lo.N_SF))
+    sf[0, Lo.S_RUD_P0], sf[0, Lo.S_ENG_P0], sf[0, Lo.S_MAX_DURATION] = rudder, rate, duration
+    return si, sf
+
+
 def test_fast_step_equals_the_general_step(plain_run: tuple) -> None:
-    """_rk4_plain == rk4, bit for bit, from every state of both runs (steps of 0.3 s, the
-    default step and 20 s), so the fast path's runs equal the general path's."""
+    """The plain loop's step (_rk4_plain, which writes only the moved states) equals the
+    general loop's rk4, bit for bit, from every third state of both runs: one step of 0.3 s,
+    the default step and 20 s, with the rudder at rest or ramping to 0.6 rad either side and
+    the propeller rate held or ramping up and down (a ramp that ends inside the step splits
+    it, in both loops alike)."""
     sim, states = plain_run
     P = sim.model.P
-    work = np.empty((5, N_STATE))
-    out_g = np.empty(N_STATE)
-    out_p = np.empty(N_STATE)
     for s in states[::3]:
-        for c in _controls(P, s):
+        for rudder, dn in ((s[I_DELTA], 0.0), (0.6, 0.0), (-0.6, 0.01), (s[I_DELTA], -0.02)):
             for h in (0.3, sim.dt, 20.0):
-                K.rk4(s, 10.0, h, P, c.copy(), out_g, work, np.empty(0))
-                K._rk4_plain(s, 10.0, h, P, c.copy(), out_p, work)
-                assert np.array_equal(out_g, out_p)
+                si, sf = _one_step(rudder, s[I_N] + dn * h, h)
+                recs = []
+                for fn in (K.run_protocol, K.run_protocol_plain):
+                    bufs = (np.empty(8), np.empty((8, N_STATE)), np.empty(8, dtype=np.int64),
+                            np.empty((8, Lo.N_ORD)), np.full(1, np.nan),
+                            np.zeros(1, dtype=np.int64))
+                    status, k = fn(s.copy(), 10.0, P, h, si, sf, *bufs)
+                    assert status == Lo.ST_OK and k >= 2
+                    recs.append(bufs[1][:k])
+                assert np.array_equal(recs[0], recs[1])
     assert np.all(states[:, I_N] > 0.0)  # the runs had a turning propeller throughout
 
 

@@ -31,7 +31,7 @@ from shipsim.engine.state import (
     N_AUX,
     N_STATE,
 )
-from shipsim.engine.step import _RK4_A, _actuator_gain, _split, rk4
+from shipsim.engine.step import _actuator_gain, _split, rk4
 from shipsim.models._jit import jit, jit_inline
 from shipsim.models.actuator import clamped_lag_switch
 
@@ -184,29 +184,37 @@ def _rudder_order(code: int, fpar: np.ndarray, s: np.ndarray, current: float, in
 #: roll, azimuths) have zero derivatives there, so :func:`_rk4_plain` carries them as
 #: s + 0.0 (what RK4 gives them) without the stage arithmetic.
 _PLAIN_MOVED = (I_U, I_V, I_R, I_X, I_Y, I_PSI, I_DELTA, I_N)
+#: The others: constant along a plain run (after the first step, at s_0 + 0.0).
+_PLAIN_HELD = tuple(i for i in range(N_STATE) if i not in _PLAIN_MOVED)
 
 
-@jit
+@jit_inline
 def _rk4_plain(s: np.ndarray, t: float, h: float, P: np.ndarray, ctrl: np.ndarray,
                out: np.ndarray, work: np.ndarray) -> None:
     """:func:`rk4` for a plain vessel (rhs.is_plain), the step of run_protocol_plain: the
-    same stages and sums with :func:`rhs.derivatives_plain`, so bit-identical to rk4 there
-    (the states the plain vessel does not move have zero derivatives in both). A separate
-    function rather than a flag on rk4: the flag must be a compile-time constant at the
-    inlined call of the right-hand side for the compiler to drop the code tests (about
-    -17 % a step on the plain MMG KVLCC2, issue 14)."""
+    same stages and sums with :func:`rhs.derivatives_plain`, so bit-identical to rk4 there.
+    It writes only the moved states (``_PLAIN_MOVED``) of ``out``: the others have zero
+    derivatives, RK4 gives them s + 0.0, and the plain loop sets them so once.
+
+    A separate function rather than a flag on rk4: the flag must be a compile-time constant
+    at the inlined call of the right-hand side for the compiler to drop the code tests
+    (about -17 % a step on the plain MMG KVLCC2, issue 14). Inlined into the loop, with the
+    first stage written out apart from the three others (same operations, same order): a
+    call with seven array arguments a step, and the stage loop's first-stage branches, cost
+    about 7 % of the step there (0.723 -> 0.667 us with the sums of rhs reordered, issue 14;
+    this loop's compile 45 -> 81 s). Writing all four stages out gains 2.5 % more (0.650 us)
+    but compiles for 174 s (docs/performance.md, seventh part)."""
     tmp = work[4]
-    for i in range(N_STATE):  # stage 1's state; the states not moved keep s + 0.0 after it
+    for i in range(N_STATE):  # stage 1's state; the states not moved keep s after it
         tmp[i] = s[i]
-    for j in range(4):
-        a = _RK4_A[j]
-        if j > 0:
-            for i in _PLAIN_MOVED:
-                tmp[i] = s[i] + a * h * work[j - 1, i]
-        ctrl[Lo.C_TIME] = t + a * h if j > 0 else t
+    ctrl[Lo.C_TIME] = t
+    derivatives_plain(tmp, P, ctrl, work[0])
+    for j in range(1, 4):  # stages 2 to 4: s + a h k_{j-1}, a = step._RK4_A[j]
+        ah = (0.5 if j < 3 else 1.0) * h
+        for i in _PLAIN_MOVED:
+            tmp[i] = s[i] + ah * work[j - 1, i]
+        ctrl[Lo.C_TIME] = t + ah
         derivatives_plain(tmp, P, ctrl, work[j])
-    for i in range(N_STATE):
-        out[i] = s[i] + 0.0
     for i in _PLAIN_MOVED:
         out[i] = s[i] + h / 6.0 * (work[0, i] + 2.0 * work[1, i] + 2.0 * work[2, i]
                                    + work[3, i])
@@ -264,6 +272,9 @@ def _protocol_loop(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i:
     h_az = np.zeros(Lo.N_THR)
     for j in range(Lo.N_THR):
         az_ord[j] = s0[I_AZ1 + j]
+    if plain:  # the held states of s_new: s + 0.0 once, what every RK4 step gives them
+        for j in _PLAIN_HELD:
+            s_new[j] = s0[j] + 0.0
     psi0 = s0[I_PSI]
     dmax = P[Lo.P_DMAX]
     lag = not plain and P[Lo.P_GEAR] == RU.GEAR_LAG
@@ -281,6 +292,9 @@ def _protocol_loop(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i:
     k = 0
     _record(k, t, s, 0, orders, t_out, s_out, step_out, ord_out)
     k += 1
+    if plain:  # and of s: only the moved states are copied back after each step
+        for j in _PLAIN_HELD:
+            s[j] = s_new[j]
     for i in range(steps_i.shape[0]):
         rlaw = steps_i[i, Lo.S_RUDDER_LAW]
         code = steps_i[i, Lo.S_STOP]
@@ -400,8 +414,12 @@ def _protocol_loop(s0: np.ndarray, t0: float, P: np.ndarray, h0: float, steps_i:
                                     + _r_prime_error(fpar, s_new, P[Lo.P_L]))
             update_memory(rlaw, elaw, fpar, s, s_new, h, mem, hold_r, hold_e)
             t = t + h
-            for j in range(N_STATE):
-                s[j] = s_new[j]
+            if plain:
+                for j in _PLAIN_MOVED:
+                    s[j] = s_new[j]
+            else:
+                for j in range(N_STATE):
+                    s[j] = s_new[j]
             if k >= cap:
                 return Lo.ST_BUFFER_FULL, k
             _record(k, t, s, i, orders, t_out, s_out, step_out, ord_out)
