@@ -36,7 +36,8 @@ each figure):
   The fixture takes the engine's plain-vessel path (engine.rhs.is_plain). Measured on the
   shared 2-core machine, eight runs of ``--json --repeat 7`` (five ``--clock cpu``, three
   wall; load 2-6): per_step_us / hand_kernel_per_step_us 1.06-1.21 (target <= 1.25; 1.43
-  before the plain path), per_step_us / hand_kernel2_per_step_us 1.23-1.44.
+  before the plain path), per_step_us / hand_kernel2_per_step_us 1.23-1.44; after the
+  inlined plain step (session 7, docs/performance.md) 1.00-1.01 and 1.18-1.20.
 - ``destroyer_ms``: the built-in destroyer, 35 deg turn from 25 kn at default settings
   (``Simulation.run_raw``), and ``destroyer_dt_s``, its default step.
 """
