@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from shipsim import __version__, grounding, units
+from shipsim._memo import BoundedMemo
 from shipsim.components import depth as shallow_water
 from shipsim.engine import layout as Lo
 from shipsim.engine.core import BoundModel, RawRun, bind, check_run, integrate, spectral_radius
@@ -75,7 +76,7 @@ class SolverOptions:
 #: vessel (a user's loop, the console, the API by name) bind it once. A BoundModel is
 #: immutable (P read-only); shipsim's choice of size, a few kB each.
 BOUND_CACHE_SIZE = 32
-_BOUND: dict[tuple[int, Environment], BoundModel] = {}
+_BOUND: BoundedMemo[tuple[int, Environment], BoundModel] = BoundedMemo(BOUND_CACHE_SIZE)
 
 
 def _bound(vessel: Vessel, environment: Environment) -> BoundModel:
@@ -87,9 +88,7 @@ def _bound(vessel: Vessel, environment: Environment) -> BoundModel:
     if model is not None and model.vessel is vessel:
         return model
     model = bind(vessel, environment)
-    if len(_BOUND) >= BOUND_CACHE_SIZE:
-        _BOUND.pop(next(iter(_BOUND)), None)  # the oldest entry
-    _BOUND[key] = model
+    _BOUND.put(key, model)
     return model
 
 

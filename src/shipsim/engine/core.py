@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from shipsim._memo import BoundedMemo
 from shipsim.components import binding
 from shipsim.components import rudder as RU
 from shipsim.engine import kernel as _kernel
@@ -85,11 +86,11 @@ SHAFT_TRANSIENT_TAUS: float = 1.5
 #: so that a state at rest (n = 0, W_f = 0) is not differenced across the engine's torque clamp.
 JACOBIAN_REL_STEP: float = 1e-7
 
-#: Fastest-mode estimates already made, by (parameter bytes, speed): a study's cases share them.
-_FASTEST: dict[tuple[bytes, float], float] = {}
-#: Most (parameters, speed) entries kept in that memo, oldest dropped first (shipsim's choice:
-#: a study's cases bind many parameter variants; each entry holds a copy of P, ~9 kB).
+#: Most (parameters, speed) entries kept in the memo below, oldest dropped first (shipsim's
+#: choice: a study's cases bind many parameter variants; each entry holds a copy of P, ~9 kB).
 FASTEST_CACHE_SIZE: int = 256
+#: Fastest-mode estimates already made, by (parameter bytes, speed): a study's cases share them.
+_FASTEST: BoundedMemo[tuple[bytes, float], float] = BoundedMemo(FASTEST_CACHE_SIZE)
 
 
 @dataclass(frozen=True)
@@ -289,9 +290,7 @@ class BoundModel:
             state = None
         if state is not None:
             rate = spectral_radius(self.jacobian(state), self.exact_states())
-        if len(_FASTEST) >= FASTEST_CACHE_SIZE:  # bounded: a study binds many variants
-            _FASTEST.pop(next(iter(_FASTEST)))
-        _FASTEST[key] = rate
+        _FASTEST.put(key, rate)  # bounded: a study binds many variants
         return rate
 
     def default_step(self, U: float) -> float:
