@@ -41,3 +41,19 @@ def test_the_inverses_follow_the_shallow_water_masses() -> None:
     assert shallow[Lo.P_A11] > deep[Lo.P_A11]
     _check(shallow)
     assert shallow[Lo.P_IA22] != deep[Lo.P_IA22]
+
+
+def test_a_singular_matrix_binds_to_inf_without_a_warning() -> None:
+    """A singular sway-yaw matrix (A11 A22 = A12 A21) and M_u = 0 give inf/nan inverses and
+    no RuntimeWarning (the run then ends as diverged, as the per-evaluation division did)."""
+    import warnings
+
+    from shipsim.engine.bind import _invert_masses
+
+    P = np.zeros(Lo.N_P)
+    P[Lo.P_A11], P[Lo.P_A12], P[Lo.P_A21], P[Lo.P_A22] = 2.0, 1.0, 4.0, 2.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        _invert_masses(P)
+    assert not np.isfinite(P[Lo.P_IMU])
+    assert not np.any(np.isfinite(P[[Lo.P_IA11, Lo.P_IA12, Lo.P_IA21, Lo.P_IA22]]))

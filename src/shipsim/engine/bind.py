@@ -68,11 +68,14 @@ def _invert_masses(P: np.ndarray) -> None:
     of those terms (the hull's packing, the roll coupling, the shallow-water corrections). The
     right-hand side multiplies by them instead of dividing: three divisions fewer on the
     longest chain of every evaluation (issue 14). A 4-DOF vessel eliminates its roll row per
-    evaluation and solves with its own determinant."""
-    det = P[Lo.P_A11] * P[Lo.P_A22] - P[Lo.P_A12] * P[Lo.P_A21]
-    P[Lo.P_IMU] = 1.0 / P[Lo.P_MU]
-    P[Lo.P_IA11], P[Lo.P_IA12] = P[Lo.P_A22] / det, -P[Lo.P_A12] / det
-    P[Lo.P_IA21], P[Lo.P_IA22] = -P[Lo.P_A21] / det, P[Lo.P_A11] / det
+    evaluation and solves with its own determinant. A singular matrix gives inf or nan here
+    without a warning, as the division in the right-hand side did before: the run then ends
+    as a diverged run with its one-line message."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        det = P[Lo.P_A11] * P[Lo.P_A22] - P[Lo.P_A12] * P[Lo.P_A21]
+        P[Lo.P_IMU] = 1.0 / P[Lo.P_MU]
+        P[Lo.P_IA11], P[Lo.P_IA12] = P[Lo.P_A22] / det, -P[Lo.P_A12] / det
+        P[Lo.P_IA21], P[Lo.P_IA22] = -P[Lo.P_A21] / det, P[Lo.P_A11] / det
 
 
 def _pack_environment(vessel: Vessel, env: Environment, P: np.ndarray) -> None:

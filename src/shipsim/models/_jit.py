@@ -92,7 +92,8 @@ class CompileProgress(event.Listener):  # type: ignore[misc]
             self.t0 = time.monotonic()
         if start:
             self.depth += 1
-            self._line(f"{func.__module__.removeprefix('shipsim.')}.{func.__qualname__}")
+            self._line(f"{func.__module__.removeprefix('shipsim.')}.{func.__qualname__}",
+                       time.monotonic() - self.t0)
         else:
             self.depth -= 1
             self.done += 1
@@ -101,8 +102,7 @@ class CompileProgress(event.Listener):  # type: ignore[misc]
                 self.stream.write("\r\x1b[K")  # erase the status line
                 self.stream.flush()
 
-    def _line(self, name: str) -> None:
-        elapsed = time.monotonic() - (self.t0 or time.monotonic())
+    def _line(self, name: str, elapsed: float) -> None:
         self.stream.write(f"\r\x1b[K  {elapsed:4.0f} s, {self.done} compiled: {name}"[:79])
         self.stream.flush()
 
